@@ -1,0 +1,17 @@
+// One function per subcommand; each returns the exit status
+// (docs/cli.md) and throws ladderflow::Error for the caller to report.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace ladderflow::cli {
+
+using Args = std::vector<std::string>;
+
+int command_run(const Args& args);
+int command_validate(const Args& args);
+int command_plugins(const Args& args);
+int command_dot(const Args& args);
+
+}  // namespace ladderflow::cli

@@ -1,0 +1,53 @@
+// ladderflow: runs, checks and inspects dataflow graphs of point-cloud
+// plugins. Exit status: 0 success (also when no ladder is found), 1 a
+// failure while running, 2 a usage or graph-validation error.
+#include <iostream>
+#include <map>
+
+#include "commands.hpp"
+#include "ladderflow/errors.hpp"
+
+namespace {
+
+const char* kUsage =
+    "usage: ladderflow COMMAND [ARGS]\n"
+    "\n"
+    "commands:\n"
+    "  run GRAPH.yaml       run a graph   [--param NAME=VALUE]... [--output RESULT.json] [--threads N] [--quiet]\n"
+    "  validate GRAPH.yaml  check a graph without running it\n"
+    "  plugins [TYPE]       list node types with their ports and parameters\n"
+    "  dot GRAPH.yaml       print the graph for Graphviz (feedback edges dashed)\n"
+    "\n"
+    "Every command takes --plugin-path DIR (repeatable) and --help.\n"
+    "Exit status: 0 success, 1 failure while running, 2 usage or graph error.\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace ladderflow::cli;
+  const std::map<std::string, int (*)(const Args&)> commands{
+      {"run", command_run}, {"validate", command_validate}, {"plugins", command_plugins}, {"dot", command_dot}};
+  if (argc < 2) {
+    std::cerr << kUsage;
+    return 2;
+  }
+  const std::string name = argv[1];
+  if (name == "--help" || name == "-h" || name == "help") {
+    std::cout << kUsage;
+    return 0;
+  }
+  auto it = commands.find(name);
+  if (it == commands.end()) {
+    std::cerr << "ladderflow: unknown command '" << name << "'\n\n" << kUsage;
+    return 2;
+  }
+  try {
+    return it->second(Args(argv + 2, argv + argc));
+  } catch (const ladderflow::Error& e) {
+    std::cerr << "ladderflow " << name << ": " << e.what() << "\n";
+    return e.exit_status();
+  } catch (const std::exception& e) {
+    std::cerr << "ladderflow " << name << ": " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,179 @@
+#include "ladderflow/executor.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "ladderflow/errors.hpp"
+
+namespace ladderflow {
+
+int effective_thread_count(int threads) {
+  if (threads > 0) return threads;
+  const unsigned cores = std::thread::hardware_concurrency();
+  return cores == 0 ? 1 : static_cast<int>(cores);
+}
+
+Value RunResult::output(const ValidatedGraph& graph, const std::string& name, int pass) const {
+  if (passes.empty()) return {};
+  const std::size_t p = pass <= 0 ? passes.size() - 1 : static_cast<std::size_t>(pass - 1);
+  if (p >= passes.size()) return {};
+  for (const auto& out : graph.outputs) {
+    if (out.name != name) continue;
+    const auto& produced = passes[p].outputs[out.node];
+    auto it = produced.find(out.port);
+    return it == produced.end() ? Value() : it->second;
+  }
+  return {};
+}
+
+Executor::Executor(const ValidatedGraph& graph) : graph_(graph) {
+  std::vector<Diagnostic> failures;
+  for (const auto& node : graph.nodes) {
+    std::shared_ptr<Node> instance = node.type->instantiate();
+    try {
+      instance->configure(node.params);
+    } catch (const std::exception& e) {
+      failures.push_back({node.where, node.id, e.what()});
+    }
+    nodes_.push_back(std::move(instance));
+  }
+  if (!failures.empty()) throw GraphError(failures);
+}
+
+Executor::~Executor() = default;
+
+void Executor::run_node(std::size_t index, int pass, PassResult& result, const PassResult* previous) {
+  const ValidatedNode& node = graph_.nodes[index];
+  std::map<std::string, Value> inputs;
+  for (const auto& edge : graph_.edges) {
+    if (edge.to_node != index) continue;
+    Value value;
+    if (!edge.feedback) {
+      value = result.outputs[edge.from_node].at(edge.from_port);
+    } else if (previous) {
+      value = previous->outputs[edge.from_node].at(edge.from_port);
+    } else {
+      value = edge.initial;
+    }
+    if (!value.empty()) inputs[edge.to_port] = value;
+  }
+  NodeRun& run = result.runs[index];
+  run.node = node.id;
+  run.type = node.type->contract.type_name;
+  run.pass = pass;
+  for (const auto& entry : inputs) run.points_in += entry.second.point_count();
+
+  ProcessContext context(node.type->contract, pass, std::move(inputs));
+  const auto start = std::chrono::steady_clock::now();
+  nodes_[index]->process(context);
+  run.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  for (const auto& port : node.type->contract.outputs) {
+    if (!context.outputs().count(port.name))
+      throw std::logic_error("the node did not produce its output '" + port.name + "'");
+  }
+  for (const auto& entry : context.outputs()) run.points_out += entry.second.point_count();
+  run.notes = context.notes();
+  result.outputs[index] = context.outputs();
+}
+
+void Executor::run_pass(int pass, PassResult& result, const PassResult* previous, const RunOptions& options) {
+  const std::size_t n = graph_.nodes.size();
+  result.outputs.assign(n, {});
+  result.runs.assign(n, {});
+
+  std::vector<std::vector<std::size_t>> successors(n);
+  std::vector<std::size_t> waiting(n, 0);
+  for (const auto& edge : graph_.edges) {
+    if (edge.feedback) continue;
+    successors[edge.from_node].push_back(edge.to_node);
+    ++waiting[edge.to_node];
+  }
+  // Rank in topological order: ready nodes start in that order, and the
+  // failure reported is the earliest one, whatever the thread count.
+  std::vector<std::size_t> rank(n);
+  for (std::size_t i = 0; i < graph_.order.size(); ++i) rank[graph_.order[i]] = i;
+  auto by_rank = [&](std::size_t a, std::size_t b) { return rank[a] > rank[b]; };
+
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::vector<std::size_t> ready;  // heap by rank
+  for (std::size_t i = 0; i < n; ++i)
+    if (waiting[i] == 0) ready.push_back(i);
+  std::make_heap(ready.begin(), ready.end(), by_rank);
+  std::size_t running = 0, finished = 0;
+  bool failed = false;
+  std::size_t failed_rank = n;
+  std::string failure;
+
+  auto worker = [&]() {
+    std::unique_lock<std::mutex> lock(mutex);
+    while (true) {
+      changed.wait(lock, [&] { return !ready.empty() || finished == n || failed || running == 0; });
+      if (failed || ready.empty()) return;
+      std::pop_heap(ready.begin(), ready.end(), by_rank);
+      const std::size_t index = ready.back();
+      ready.pop_back();
+      ++running;
+      lock.unlock();
+      std::string error;
+      try {
+        run_node(index, pass, result, previous);
+      } catch (const std::exception& e) {
+        error = e.what();
+      } catch (...) {
+        error = "unknown exception";
+      }
+      lock.lock();
+      --running;
+      ++finished;
+      if (!error.empty()) {
+        if (rank[index] < failed_rank) {
+          failed_rank = rank[index];
+          const auto& node = graph_.nodes[index];
+          failure = graph_.file + ": node '" + node.id + "' (" + node.type->contract.type_name + ") failed in pass " +
+                    std::to_string(pass) + ": " + error;
+        }
+        failed = true;
+      } else {
+        if (options.on_node_done) options.on_node_done(result.runs[index]);
+        for (std::size_t s : successors[index]) {
+          if (--waiting[s] == 0) {
+            ready.push_back(s);
+            std::push_heap(ready.begin(), ready.end(), by_rank);
+          }
+        }
+      }
+      changed.notify_all();
+    }
+  };
+
+  const int threads = std::min<int>(effective_thread_count(options.threads), std::max<std::size_t>(1, n));
+  if (threads == 1) {
+    worker();
+  } else {
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+    for (auto& thread : pool) thread.join();
+  }
+  if (failed) throw RunError(failure);
+}
+
+RunResult Executor::run(const RunOptions& options) {
+  RunResult result;
+  const auto start = std::chrono::steady_clock::now();
+  for (int pass = 1; pass <= graph_.passes; ++pass) {
+    PassResult pass_result;
+    const auto pass_start = std::chrono::steady_clock::now();
+    run_pass(pass, pass_result, result.passes.empty() ? nullptr : &result.passes.back(), options);
+    pass_result.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - pass_start).count();
+    result.passes.push_back(std::move(pass_result));
+  }
+  result.total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace ladderflow

@@ -1,0 +1,32 @@
+# One library per family: a graph opens only the families it uses.
+# A new node type is one source file added to its family's list.
+# Debian's VTK 9.1 (pulled in by PCL's io) names MPI::MPI_C without finding it.
+find_package(MPI COMPONENTS C REQUIRED)
+find_package(PCL 1.13 REQUIRED COMPONENTS common io filters kdtree search sample_consensus segmentation features registration)
+
+set(LADDERFLOW_PCL_LIBRARIES ${PCL_LIBRARIES})
+
+ladderflow_add_plugin(testing SOURCES
+  testing/synthetic_cloud.cpp
+  testing/accumulate.cpp
+  testing/fail.cpp
+  testing/cloud_sink.cpp)
+
+ladderflow_add_plugin(geometry SOURCES
+  geometry/box_from_pose.cpp)
+
+ladderflow_add_plugin(io SOURCES
+  io/cloud_file.cpp
+  io/read_cloud.cpp
+  io/write_cloud.cpp
+  LIBRARIES ${LADDERFLOW_PCL_LIBRARIES})
+
+ladderflow_add_plugin(filters SOURCES
+  filters/crop_box.cpp
+  filters/voxel_grid.cpp
+  LIBRARIES ${LADDERFLOW_PCL_LIBRARIES})
+
+foreach(family io filters)
+  target_include_directories(ladderflow_${family} PRIVATE ${PCL_INCLUDE_DIRS})
+  target_compile_definitions(ladderflow_${family} PRIVATE ${PCL_DEFINITIONS})
+endforeach()

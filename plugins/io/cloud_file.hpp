@@ -1,0 +1,22 @@
+// Cloud files through PCL: what io.read_cloud, io.write_cloud and
+// io.read_model share.
+#pragma once
+
+#include <string>
+
+#include "ladderflow/types.hpp"
+
+namespace ladderflow {
+
+// Reads a PCD or PLY file (by extension, case-insensitive). Points with a
+// non-finite coordinate are skipped and counted in `dropped`; normals are
+// kept when the file has normal_x/y/z. Throws std::runtime_error naming the
+// file when it is missing, unreadable or malformed.
+PointCloud read_cloud_file(const std::string& path, std::size_t& dropped);
+
+// Writes PCD (`binary`, `binary_compressed`, `ascii`) or PLY (by the
+// extension .ply) atomically: a temporary file beside it, then rename, so a
+// failed write never leaves a half-written file under the final name.
+void write_cloud_file(const std::string& path, const PointCloud& cloud, const std::string& pcd_format);
+
+}  // namespace ladderflow
