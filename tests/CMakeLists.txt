@@ -1,1 +1,27 @@
 find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# A plugin built for another framework ABI, which the registry must refuse.
+set(ABI_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/abi_plugins)
+ladderflow_add_plugin(abi_mismatch SOURCES plugins/abi_mismatch_node.cpp OUTPUT_DIRECTORY ${ABI_PLUGIN_DIR})
+target_compile_definitions(ladderflow_abi_mismatch PRIVATE LADDERFLOW_ABI_VERSION=999)
+
+add_executable(ladderflow_tests
+  support/test_support.cpp
+  unit/test_graph_parser.cpp
+  unit/test_validator.cpp
+  unit/test_executor.cpp
+  unit/test_bad_graphs.cpp
+  unit/test_plugin_registry.cpp
+  unit/test_cli.cpp
+  unit/test_io.cpp)
+target_link_libraries(ladderflow_tests PRIVATE ladderflow_framework GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(ladderflow_tests PRIVATE
+  LADDERFLOW_CLI="$<TARGET_FILE:ladderflow>"
+  LADDERFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  LADDERFLOW_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"
+  LADDERFLOW_ABI_PLUGIN_DIR="${ABI_PLUGIN_DIR}")
+# The tests load plugins and run the CLI: build them first.
+add_dependencies(ladderflow_tests ladderflow ladderflow_abi_mismatch
+  ladderflow_testing ladderflow_io ladderflow_filters ladderflow_geometry)
+gtest_discover_tests(ladderflow_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)

@@ -518,6 +518,10 @@ std::vector<std::string> nearest_names(const std::string& name, const std::vecto
     // A type written without its family ("voxel_grid") is a near miss too.
     const auto dot = candidate.find('.');
     if (dot != std::string::npos) d = std::min(d, edit_distance(name, candidate.substr(dot + 1)) + 1);
+    // So is a name cut short or run on ("prev" for "previous", "input" for "in").
+    const bool prefix = !name.empty() && !candidate.empty() &&
+                        (candidate.rfind(name, 0) == 0 || name.rfind(candidate, 0) == 0);
+    if (prefix) d = std::min(d, limit);
     if (d <= limit) scored.emplace_back(d, candidate);
   }
   std::sort(scored.begin(), scored.end());

@@ -1,5 +1,7 @@
 #include "cloud_file.hpp"
 
+#include "pcd_header_check.hpp"
+
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/common/io.h>
 #include <pcl/console/print.h>
@@ -41,6 +43,8 @@ PointCloud read_cloud_file(const std::string& path, std::size_t& dropped) {
   pcl::PCLPointCloud2 blob;
   int status = -1;
   if (ext == ".pcd") {
+    const std::string problem = pcd_header_problem(path);
+    if (!problem.empty()) throw std::runtime_error(path + ": malformed pcd file: " + problem);
     pcl::PCDReader reader;
     status = reader.read(path, blob);
   } else if (ext == ".ply") {

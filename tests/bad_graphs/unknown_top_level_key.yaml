@@ -1,0 +1,5 @@
+# expect: 2:1: unknown top-level key 'node' (expected graph, doc, passes, params, nodes, edges, outputs)
+node:
+  - id: a
+    type: testing.accumulate
+nodes: []
