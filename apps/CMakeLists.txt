@@ -1,1 +1,3 @@
+add_subdirectory(simulation)
+add_subdirectory(evaluation)
 add_subdirectory(ladderflow)

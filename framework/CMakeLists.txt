@@ -9,6 +9,7 @@ add_library(ladderflow_framework SHARED
   src/graph_parser.cpp
   src/graph_validator.cpp
   src/executor.cpp
+  src/single_node.cpp
 )
 add_library(ladderflow::framework ALIAS ladderflow_framework)
 target_include_directories(ladderflow_framework PUBLIC

@@ -1,3 +1,6 @@
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+
 add_executable(ladderflow
   main.cpp
   command_line.cpp
@@ -6,5 +9,12 @@ add_executable(ladderflow
   command_run.cpp
   command_validate.cpp
   command_plugins.cpp
-  command_dot.cpp)
-target_link_libraries(ladderflow PRIVATE ladderflow_framework nlohmann_json::nlohmann_json)
+  command_dot.cpp
+  scan_output.cpp
+  command_simulate.cpp
+  command_random_scenes.cpp
+  command_ladder_model.cpp
+  command_eval.cpp
+  command_render.cpp)
+target_link_libraries(ladderflow PRIVATE ladderflow_framework ladderflow_simulation ladderflow_evaluation
+  nlohmann_json::nlohmann_json PkgConfig::CAIRO)

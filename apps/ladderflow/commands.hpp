@@ -13,5 +13,10 @@ int command_run(const Args& args);
 int command_validate(const Args& args);
 int command_plugins(const Args& args);
 int command_dot(const Args& args);
+int command_simulate(const Args& args);
+int command_random_scenes(const Args& args);
+int command_ladder_model(const Args& args);
+int command_eval(const Args& args);
+int command_render(const Args& args);
 
 }  // namespace ladderflow::cli

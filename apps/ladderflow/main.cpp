@@ -17,6 +17,11 @@ const char* kUsage =
     "  validate GRAPH.yaml  check a graph without running it\n"
     "  plugins [TYPE]       list node types with their ports and parameters\n"
     "  dot GRAPH.yaml       print the graph for Graphviz (feedback edges dashed)\n"
+    "  eval GRAPH.yaml      score a graph on simulated scans   --scenes DIR [--repeat N] [--paper-table]\n"
+    "  simulate SCENE.yaml  ray cast scenes into scans with truth   --out DIR\n"
+    "  random-scenes        write the seeded random benchmark set   --out DIR [--count N] [--seed S]\n"
+    "  ladder-model OUT     write the parametric ladder as STL or PLY\n"
+    "  render CLOUD         draw a scan (and a result, a truth) to PNG   --out FILE.png\n"
     "\n"
     "Every command takes --plugin-path DIR (repeatable) and --help.\n"
     "Exit status: 0 success, 1 failure while running, 2 usage or graph error.\n";
@@ -26,7 +31,11 @@ const char* kUsage =
 int main(int argc, char** argv) {
   using namespace ladderflow::cli;
   const std::map<std::string, int (*)(const Args&)> commands{
-      {"run", command_run}, {"validate", command_validate}, {"plugins", command_plugins}, {"dot", command_dot}};
+      {"run", command_run},           {"validate", command_validate},
+      {"plugins", command_plugins},   {"dot", command_dot},
+      {"simulate", command_simulate}, {"random-scenes", command_random_scenes},
+      {"ladder-model", command_ladder_model}, {"eval", command_eval},
+      {"render", command_render}};
   if (argc < 2) {
     std::cerr << kUsage;
     return 2;

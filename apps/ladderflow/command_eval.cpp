@@ -1,0 +1,265 @@
+// ladderflow eval: runs a graph over simulated scans and scores each
+// against its truth file (docs/evaluation.md).
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "command_line.hpp"
+#include "commands.hpp"
+#include "graph_session.hpp"
+#include "ladderflow/errors.hpp"
+#include "ladderflow/executor.hpp"
+#include "pose_metrics.hpp"
+#include "result_json.hpp"
+
+namespace fs = std::filesystem;
+
+namespace ladderflow::cli {
+
+namespace {
+
+struct SceneRun {
+  std::string name;
+  int repeat = 0;
+  bool has_ladder = false;
+  bool found = false;
+  bool success = false;
+  double score = 0;
+  eval::PoseError error;
+  bool has_error = false;
+  double ms = 0;           // whole graph
+  double ms_no_io = 0;     // io.* nodes (file reading) left out
+  std::map<std::string, double> node_ms;
+};
+
+Eigen::Matrix4d matrix_from_json(const nlohmann::json& rows) {
+  Eigen::Matrix4d m;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) m(r, c) = rows.at(r).at(c).get<double>();
+  return m;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+double mean(const std::vector<double>& v) {
+  if (v.empty()) return NAN;
+  double s = 0;
+  for (double x : v) s += x;
+  return s / static_cast<double>(v.size());
+}
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const std::size_t i = std::min(v.size() - 1, static_cast<std::size_t>(std::ceil(p * v.size()) - 1));
+  return v[i];
+}
+
+// The half turn about the model's z axis: a straight ladder with its rungs
+// midway in the rails looks the same turned round (conventions.md).
+std::vector<Eigen::Matrix4d> default_symmetries() {
+  Eigen::Matrix4d half = Eigen::Matrix4d::Identity();
+  half(0, 0) = -1;
+  half(1, 1) = -1;
+  return {Eigen::Matrix4d::Identity(), half};
+}
+
+const char* kHelp =
+    "usage: ladderflow eval GRAPH.yaml --scenes DIR [--param NAME=VALUE]... [--repeat N]\n"
+    "                      [--output FILE.json] [--paper-table] [--threads N] [--quiet]\n"
+    "Runs the graph on every DIR/*.truth.json scan (parameter `scene` set to its scan,\n"
+    "`seed` to the base seed + repeat), scores each estimate modulo the model's\n"
+    "symmetries, and prints a line per run and a summary. --paper-table prints the\n"
+    "layout of the paper's Tables 1 to 3 (means over the repeats, per scene).\n";
+
+}  // namespace
+
+int command_eval(const Args& args) {
+  const auto line = parse_command_line(args, {"scenes", "param", "repeat", "output", "threads", "plugin-path"},
+                                       {"help", "paper-table", "quiet"});
+  if (line.flag("help")) {
+    std::cout << kHelp;
+    return 0;
+  }
+  if (line.positionals.size() != 1 || line.option("scenes").empty()) throw UsageError(std::string("eval takes a graph and --scenes DIR\n") + kHelp);
+  const std::string graph_path = line.positionals[0];
+  const std::string dir = line.option("scenes");
+  if (!fs::is_directory(dir)) throw UsageError(dir + ": no such scene folder");
+  const int repeats = line.integer_option("repeat", 1, 1, 10000);
+  const int threads = line.integer_option("threads", 0, 0, 1024);
+  const std::string output = line.option("output");
+  if (!output.empty()) check_output_path(output);
+
+  std::vector<fs::path> truths;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() > 11 && name.substr(name.size() - 11) == ".truth.json") truths.push_back(entry.path());
+  }
+  std::sort(truths.begin(), truths.end());
+  if (truths.empty()) throw UsageError(dir + ": no *.truth.json files (make them with ladderflow simulate)");
+
+  auto params = line.graph_params();
+  int base_seed = 1;
+  if (params.count("seed")) base_seed = std::atoi(params["seed"].c_str());
+
+  std::vector<SceneRun> runs;
+  for (const auto& truth_path : truths) {
+    nlohmann::json truth;
+    try {
+      std::ifstream in(truth_path);
+      truth = nlohmann::json::parse(in);
+    } catch (const std::exception& e) {
+      throw RunError(truth_path.string() + ": cannot read the truth file: " + e.what());
+    }
+    const std::string scan = (truth_path.parent_path() / truth.at("scan").get<std::string>()).string();
+    const bool has_ladder = !truth.at("ladders").empty();
+    for (int r = 0; r < repeats; ++r) {
+      auto run_params = params;
+      run_params["scene"] = scan;
+      run_params["seed"] = std::to_string(base_seed + r);
+      GraphSession session = load_graph(graph_path, run_params, line.all("plugin-path"));
+      Executor executor(session.graph);
+      RunOptions options;
+      options.threads = threads;
+      const RunResult result = executor.run(options);
+      const auto json = result_to_json(session.graph, result);
+
+      SceneRun run;
+      run.name = truth.at("name").get<std::string>();
+      run.repeat = r;
+      run.has_ladder = has_ladder;
+      run.found = json["found"].get<bool>();
+      run.score = json["score"].is_number() ? json["score"].get<double>() : NAN;
+      run.ms = result.total_ms;
+      run.ms_no_io = result.total_ms;
+      for (const auto& pass : result.passes)
+        for (const auto& node : pass.runs) {
+          run.node_ms[node.node] += node.ms;
+          if (node.type.rfind("io.", 0) == 0) run.ms_no_io -= node.ms;
+        }
+      if (has_ladder && !json["T_sensor_model"].is_null()) {
+        std::vector<Eigen::Matrix4d> symmetries = default_symmetries();
+        const Value model = result.output(session.graph, "model");
+        if (!model.empty() && model.type() == PortType::Model) symmetries = model.get<Model>().symmetries;
+        run.error = eval::pose_error(matrix_from_json(json["T_sensor_model"]),
+                                     matrix_from_json(truth["ladders"][0]["T_sensor_model"]), symmetries);
+        run.has_error = true;
+      }
+      run.success = has_ladder ? (run.found && run.has_error && eval::is_success(run.error)) : !run.found;
+      if (!line.flag("quiet")) {
+        std::printf("%-16s rep %2d  %-9s found=%-5s", run.name.c_str(), r, has_ladder ? "ladder" : "no-ladder",
+                    run.found ? "true" : "false");
+        if (run.has_error)
+          std::printf("  pos %7.4f m (x %+7.4f y %+7.4f z %+7.4f)  rot %6.2f deg  yaw %6.2f deg",
+                      run.error.position_m, run.error.position_xyz_m.x(), run.error.position_xyz_m.y(),
+                      run.error.position_xyz_m.z(), run.error.rotation_deg, run.error.yaw_deg);
+        std::printf("  %s  %7.1f ms\n", run.success ? "ok  " : "FAIL", run.ms);
+        std::fflush(stdout);
+      }
+      runs.push_back(std::move(run));
+    }
+  }
+
+  // Summary.
+  std::size_t ladder_runs = 0, ladder_ok = 0, empty_runs = 0, empty_ok = 0;
+  std::vector<double> pos, rot, yaw, ex, ey, ez, times, times_no_io;
+  std::map<std::string, std::vector<double>> node_times;
+  for (const auto& run : runs) {
+    times.push_back(run.ms);
+    times_no_io.push_back(run.ms_no_io);
+    for (const auto& n : run.node_ms) node_times[n.first].push_back(n.second);
+    if (run.has_ladder) {
+      ++ladder_runs;
+      ladder_ok += run.success;
+      if (run.found && run.has_error) {
+        pos.push_back(run.error.position_m);
+        rot.push_back(run.error.rotation_deg);
+        yaw.push_back(run.error.yaw_deg);
+        ex.push_back(std::abs(run.error.position_xyz_m.x()));
+        ey.push_back(std::abs(run.error.position_xyz_m.y()));
+        ez.push_back(std::abs(run.error.position_xyz_m.z()));
+      }
+    } else {
+      ++empty_runs;
+      empty_ok += run.success;
+    }
+  }
+  const double success_rate = ladder_runs ? static_cast<double>(ladder_ok) / ladder_runs : NAN;
+  const double rejection_rate = empty_runs ? static_cast<double>(empty_ok) / empty_runs : NAN;
+  std::printf("\n%s on %s: %zu runs (%zu with a ladder, %zu without)\n", graph_path.c_str(), dir.c_str(), runs.size(),
+              ladder_runs, empty_runs);
+  std::printf("success rate (5 cm, 5 deg): %.1f%% (%zu/%zu)\n", 100 * success_rate, ladder_ok, ladder_runs);
+  if (empty_runs) std::printf("no-ladder rejection rate:   %.1f%% (%zu/%zu)\n", 100 * rejection_rate, empty_ok, empty_runs);
+  std::printf("over %zu found ladders: position error mean %.4f m, median %.4f m (|x| %.4f, |y| %.4f, |z| %.4f mean)\n",
+              pos.size(), mean(pos), median(pos), mean(ex), mean(ey), mean(ez));
+  std::printf("                        direction error mean %.3f deg, median %.3f deg; yaw error median %.3f deg\n",
+              mean(rot), median(rot), median(yaw));
+  std::printf("time: median %.1f ms, p95 %.1f ms; without file reading median %.1f ms\n", median(times),
+              percentile(times, 0.95), median(times_no_io));
+  std::printf("time per node (mean ms):");
+  for (const auto& n : node_times) std::printf(" %s %.1f;", n.first.c_str(), mean(n.second));
+  std::printf("\n");
+
+  if (line.flag("paper-table")) {
+    std::printf("\nPaper layout (Tables 1-3), means over %d repeat(s); sensor x is the optical axis:\n", repeats);
+    std::printf("%-16s %-24s %-26s %-18s %-18s %s\n", "pattern", "error lateral (paper x) m", "error along axis (paper y) m",
+                "position error m", "direction error deg", "found");
+    std::map<std::string, std::vector<const SceneRun*>> by_scene;
+    for (const auto& run : runs) by_scene[run.name].push_back(&run);
+    for (const auto& entry : by_scene) {
+      std::vector<double> lat, along, p, d;
+      std::size_t found = 0;
+      for (const SceneRun* run : entry.second) {
+        found += run->found;
+        if (!run->has_error) continue;
+        lat.push_back(std::abs(run->error.position_xyz_m.y()));
+        along.push_back(std::abs(run->error.position_xyz_m.x()));
+        p.push_back(run->error.position_m);
+        d.push_back(run->error.rotation_deg);
+      }
+      std::printf("%-16s %-24.5f %-26.5f %-18.5f %-18.3f %zu/%zu\n", entry.first.c_str(), mean(lat), mean(along), mean(p),
+                  mean(d), found, entry.second.size());
+    }
+  }
+
+  if (!output.empty()) {
+    nlohmann::json json;
+    json["graph"] = graph_path;
+    json["scenes"] = dir;
+    json["repeat"] = repeats;
+    json["success_rate"] = success_rate;
+    json["rejection_rate"] = rejection_rate;
+    json["mean_position_error_m"] = mean(pos);
+    json["median_position_error_m"] = median(pos);
+    json["mean_rotation_error_deg"] = mean(rot);
+    json["median_rotation_error_deg"] = median(rot);
+    json["median_time_ms"] = median(times);
+    json["p95_time_ms"] = percentile(times, 0.95);
+    json["median_time_without_io_ms"] = median(times_no_io);
+    nlohmann::json per_node = nlohmann::json::object();
+    for (const auto& n : node_times) per_node[n.first] = mean(n.second);
+    json["mean_node_ms"] = per_node;
+    nlohmann::json list = nlohmann::json::array();
+    for (const auto& run : runs) {
+      nlohmann::json r{{"name", run.name}, {"repeat", run.repeat}, {"has_ladder", run.has_ladder}, {"found", run.found},
+                       {"success", run.success}, {"score", run.score}, {"time_ms", run.ms}, {"time_without_io_ms", run.ms_no_io}};
+      if (run.has_error) {
+        r["position_error_m"] = run.error.position_m;
+        r["position_error_xyz_m"] = {run.error.position_xyz_m.x(), run.error.position_xyz_m.y(), run.error.position_xyz_m.z()};
+        r["rotation_error_deg"] = run.error.rotation_deg;
+        r["yaw_error_deg"] = run.error.yaw_deg;
+      }
+      list.push_back(r);
+    }
+    json["runs"] = list;
+    write_json_atomically(output, json);
+  }
+  return 0;
+}
+
+}  // namespace ladderflow::cli

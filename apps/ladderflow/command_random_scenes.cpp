@@ -1,0 +1,52 @@
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "command_line.hpp"
+#include "commands.hpp"
+#include "ladderflow/errors.hpp"
+#include "random_scenes.hpp"
+#include "scan_output.hpp"
+
+namespace ladderflow::cli {
+
+int command_random_scenes(const Args& args) {
+  const auto line = parse_command_line(args, {"out", "count", "seed", "no-ladder-fraction", "plugin-path"}, {"help", "no-scans"});
+  if (line.flag("help") || !line.positionals.empty()) {
+    std::cout << "usage: ladderflow random-scenes --out DIR [--count N] [--seed S] [--no-ladder-fraction F] [--no-scans]\n"
+                 "Writes the seeded random benchmark set: N scene files (DIR/random_###.yaml)\n"
+                 "and, unless --no-scans, their scans and truth files beside them.\n";
+    return line.flag("help") ? 0 : 2;
+  }
+  const std::string out = line.option("out");
+  if (out.empty()) throw UsageError("random-scenes needs --out DIR");
+  const int count = line.integer_option("count", 100, 1, 100000);
+  sim::RandomSceneOptions options;
+  options.seed = static_cast<std::uint64_t>(line.integer_option("seed", 1, 0, 2147483647));
+  const std::string fraction = line.option("no-ladder-fraction", "0.1");
+  try {
+    options.no_ladder_fraction = std::stod(fraction);
+  } catch (const std::exception&) {
+    throw UsageError("--no-ladder-fraction takes a number from 0 to 1, not '" + fraction + "'");
+  }
+  if (options.no_ladder_fraction < 0 || options.no_ladder_fraction > 1)
+    throw UsageError("--no-ladder-fraction takes a number from 0 to 1, not '" + fraction + "'");
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (!std::filesystem::is_directory(out)) throw UsageError(out + ": cannot create the output folder");
+  PluginRegistry registry(PluginRegistry::default_search_dirs(line.all("plugin-path")));
+  for (int i = 0; i < count; ++i) {
+    const std::string yaml = sim::random_scene_yaml(options, i);
+    char name[64];
+    std::snprintf(name, sizeof(name), "random_%03d.yaml", i);
+    const std::string path = out + "/" + name;
+    std::ofstream(path) << yaml;
+    if (line.flag("no-scans")) continue;
+    const sim::Scene scene = sim::load_scene(path);
+    write_scan_files(registry, scene, sim::simulate_scan(scene), out, path);
+  }
+  std::cerr << "wrote " << count << " scenes to " << out << "\n";
+  return 0;
+}
+
+}  // namespace ladderflow::cli
