@@ -13,21 +13,39 @@ ladderflow_add_plugin(testing SOURCES
   testing/cloud_sink.cpp)
 
 ladderflow_add_plugin(geometry SOURCES
-  geometry/box_from_pose.cpp)
+  geometry/box_from_pose.cpp
+  geometry/transform_cloud.cpp
+  geometry/compose_poses.cpp)
 
 ladderflow_add_plugin(io SOURCES
   io/cloud_file.cpp
   io/pcd_header_check.cpp
   io/read_cloud.cpp
   io/write_cloud.cpp
+  io/mesh_file.cpp
+  io/read_model.cpp
   LIBRARIES ${LADDERFLOW_PCL_LIBRARIES})
 
 ladderflow_add_plugin(filters SOURCES
   filters/crop_box.cpp
   filters/voxel_grid.cpp
+  filters/remove_planes.cpp
+  filters/remove_large_clusters.cpp
+  filters/remove_small_patches.cpp
+  filters/remove_outliers.cpp
+  filters/facing_viewpoint.cpp
   LIBRARIES ${LADDERFLOW_PCL_LIBRARIES})
 
-foreach(family io filters)
+ladderflow_add_plugin(features SOURCES
+  features/normals.cpp
+  features/vector_pair_keypoints.cpp
+  LIBRARIES ${LADDERFLOW_PCL_LIBRARIES})
+
+ladderflow_add_plugin(registration SOURCES
+  registration/icp.cpp
+  LIBRARIES ${LADDERFLOW_PCL_LIBRARIES})
+
+foreach(family io filters features registration)
   target_include_directories(ladderflow_${family} PRIVATE ${PCL_INCLUDE_DIRS})
   target_compile_definitions(ladderflow_${family} PRIVATE ${PCL_DEFINITIONS})
 endforeach()

@@ -29,6 +29,7 @@ struct SceneRun {
   double score = 0;
   eval::PoseError error;
   bool has_error = false;
+  std::vector<eval::PoseError> pass_errors;  // of each pass's pose
   double ms = 0;           // whole graph
   double ms_no_io = 0;     // io.* nodes (file reading) left out
   std::map<std::string, double> node_ms;
@@ -146,9 +147,12 @@ int command_eval(const Args& args) {
         std::vector<Eigen::Matrix4d> symmetries = default_symmetries();
         const Value model = result.output(session.graph, "model");
         if (!model.empty() && model.type() == PortType::Model) symmetries = model.get<Model>().symmetries;
-        run.error = eval::pose_error(matrix_from_json(json["T_sensor_model"]),
-                                     matrix_from_json(truth["ladders"][0]["T_sensor_model"]), symmetries);
+        const Eigen::Matrix4d true_pose = matrix_from_json(truth["ladders"][0]["T_sensor_model"]);
+        run.error = eval::pose_error(matrix_from_json(json["T_sensor_model"]), true_pose, symmetries);
         run.has_error = true;
+        for (const auto& pass : json["passes"])
+          if (!pass["T_sensor_model"].is_null())
+            run.pass_errors.push_back(eval::pose_error(matrix_from_json(pass["T_sensor_model"]), true_pose, symmetries));
       }
       run.success = has_ladder ? (run.found && run.has_error && eval::is_success(run.error)) : !run.found;
       if (!line.flag("quiet")) {
@@ -158,6 +162,8 @@ int command_eval(const Args& args) {
           std::printf("  pos %7.4f m (x %+7.4f y %+7.4f z %+7.4f)  rot %6.2f deg  yaw %6.2f deg",
                       run.error.position_m, run.error.position_xyz_m.x(), run.error.position_xyz_m.y(),
                       run.error.position_xyz_m.z(), run.error.rotation_deg, run.error.yaw_deg);
+        if (run.pass_errors.size() > 1)
+          std::printf("  [pass 1: %.4f m, %.2f deg]", run.pass_errors[0].position_m, run.pass_errors[0].rotation_deg);
         std::printf("  %s  %7.1f ms\n", run.success ? "ok  " : "FAIL", run.ms);
         std::fflush(stdout);
       }
@@ -253,6 +259,9 @@ int command_eval(const Args& args) {
         r["position_error_xyz_m"] = {run.error.position_xyz_m.x(), run.error.position_xyz_m.y(), run.error.position_xyz_m.z()};
         r["rotation_error_deg"] = run.error.rotation_deg;
         r["yaw_error_deg"] = run.error.yaw_deg;
+        nlohmann::json passes = nlohmann::json::array();
+        for (const auto& e : run.pass_errors) passes.push_back({{"position_error_m", e.position_m}, {"rotation_error_deg", e.rotation_deg}});
+        r["pass_errors"] = passes;
       }
       list.push_back(r);
     }

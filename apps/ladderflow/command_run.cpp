@@ -39,8 +39,8 @@ int command_run(const Args& args) {
   options.threads = threads;
   if (!line.flag("quiet")) {
     options.on_node_done = [](const NodeRun& run) {
-      std::fprintf(stderr, "[pass %d] %-20s %-34s %9zu -> %9zu points %9.1f ms\n", run.pass, run.node.c_str(),
-                   run.type.c_str(), run.points_in, run.points_out, run.ms);
+      std::fprintf(stderr, "[pass %d] %-20s %-34s %9zu -> %9zu points %9.1f ms%s\n", run.pass, run.node.c_str(),
+                   run.type.c_str(), run.points_in, run.points_out, run.ms, run.reused ? " (reused)" : "");
       for (const auto& note : run.notes) std::fprintf(stderr, "[pass %d] %-20s note: %s\n", run.pass, run.node.c_str(), note.c_str());
     };
   }

@@ -42,6 +42,7 @@ Executor::Executor(const ValidatedGraph& graph) : graph_(graph) {
     nodes_.push_back(std::move(instance));
   }
   if (!failures.empty()) throw GraphError(failures);
+  previous_inputs_.resize(nodes_.size());
 }
 
 Executor::~Executor() = default;
@@ -66,6 +67,13 @@ void Executor::run_node(std::size_t index, int pass, PassResult& result, const P
   run.type = node.type->contract.type_name;
   run.pass = pass;
   for (const auto& entry : inputs) run.points_in += entry.second.point_count();
+  if (previous && node.type->contract.reuse_across_passes && previous_inputs_[index] == inputs) {
+    result.outputs[index] = previous->outputs[index];
+    for (const auto& entry : result.outputs[index]) run.points_out += entry.second.point_count();
+    run.reused = true;
+    return;
+  }
+  previous_inputs_[index] = inputs;
 
   ProcessContext context(node.type->contract, pass, std::move(inputs));
   const auto start = std::chrono::steady_clock::now();
@@ -164,6 +172,7 @@ void Executor::run_pass(int pass, PassResult& result, const PassResult* previous
 
 RunResult Executor::run(const RunOptions& options) {
   RunResult result;
+  previous_inputs_.assign(nodes_.size(), {});
   const auto start = std::chrono::steady_clock::now();
   for (int pass = 1; pass <= graph_.passes; ++pass) {
     PassResult pass_result;

@@ -75,6 +75,13 @@ void Value::throw_type_mismatch(PortType wanted) const {
                          port_type_name(wanted) + "'");
 }
 
+Value Value::cloud_with_normals(PointCloud cloud) {
+  if (cloud.normals.size() != cloud.points.size())
+    throw std::logic_error("cloud has " + std::to_string(cloud.normals.size()) + " normals for " +
+                           std::to_string(cloud.points.size()) + " points");
+  return Value(PortType::CloudNormals, std::make_shared<const PointCloud>(std::move(cloud)));
+}
+
 template <class T>
 Value Value::of(T payload) {
   PortType type = PortTypeOf<T>::value;

@@ -14,6 +14,7 @@ class WriteCloud : public Node {
  public:
   static Contract contract() {
     Contract c("io.write_cloud", "Writes a cloud to a PCD or PLY file (by extension), atomically.");
+    c.runs_every_pass();
     c.input("in", PortType::Cloud, "the cloud to write");
     c.output("count", PortType::Integer, "points written");
     c.string("path", std::nullopt, "the file to write (.pcd or .ply); {pass} is replaced by the pass number");

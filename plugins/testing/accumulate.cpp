@@ -14,6 +14,7 @@ class Accumulate : public Node {
  public:
   static Contract contract() {
     Contract c("testing.accumulate", "out = previous + step (start when previous has no value).");
+    c.runs_every_pass();
     c.optional_input("previous", PortType::Scalar, "the value to add to");
     c.output("out", PortType::Scalar, "the sum");
     c.output("pass", PortType::Integer, "the pass this value was made in");

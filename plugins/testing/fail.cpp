@@ -15,6 +15,7 @@ class Fail : public Node {
  public:
   static Contract contract() {
     Contract c("testing.fail", "Passes its input through, but throws in pass `in_pass`.");
+    c.runs_every_pass();
     c.optional_input("in", PortType::Cloud, "anything");
     c.output("out", PortType::Cloud, "the input, until it fails");
     c.string("message", std::string("deliberate failure"), "the exception's message");

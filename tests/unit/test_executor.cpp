@@ -150,3 +150,21 @@ edges: [broken.out -> sink.in]
     EXPECT_NE(std::string(e.what()).find("node 'broken'"), std::string::npos);
   }
 }
+
+TEST(Executor, LaterPassReusesOutputsOfNodesWhoseInputsAreUnchanged) {
+  const auto run = run_yaml(R"(passes: 2
+nodes:
+  - {id: source, type: testing.synthetic_cloud, params: {count: 100}}
+  - {id: sink, type: testing.cloud_sink}
+  - {id: acc, type: testing.accumulate}
+edges:
+  - source.out -> sink.in
+  - {from: acc.out, to: acc.previous, feedback: true, initial: null}
+outputs: {cloud: sink.cloud}
+)");
+  const auto& pass2 = run.result.passes[1].runs;
+  EXPECT_TRUE(pass2[0].reused);   // no inputs, same parameters: same output
+  EXPECT_TRUE(pass2[1].reused);   // its input is the very value of pass 1
+  EXPECT_FALSE(pass2[2].reused);  // runs_every_pass(), and its input changed
+  EXPECT_EQ(run.output("cloud", 1), run.output("cloud", 2));
+}

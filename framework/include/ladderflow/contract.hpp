@@ -48,6 +48,12 @@ struct LADDERFLOW_API Contract {
   std::vector<PortSpec> inputs;
   std::vector<PortSpec> outputs;
   std::vector<ParamSpec> params;
+  // A node is a function of its inputs and parameters, so in a later pass
+  // whose inputs are the very values of the pass before, the executor
+  // reuses its outputs instead of running it again (the model branch of a
+  // two-pass graph runs once). Nodes that read the pass number or act on
+  // the world (write files) say runs_every_pass().
+  bool reuse_across_passes = true;
 
   Contract(std::string type, std::string description) : type_name(std::move(type)), doc(std::move(description)) {}
 
@@ -57,6 +63,10 @@ struct LADDERFLOW_API Contract {
   }
   Contract& optional_input(std::string name, PortType type, std::string description) {
     inputs.push_back({std::move(name), type, std::move(description), true});
+    return *this;
+  }
+  Contract& runs_every_pass() {
+    reuse_across_passes = false;
     return *this;
   }
   Contract& output(std::string name, PortType type, std::string description) {

@@ -26,6 +26,7 @@ struct NodeRun {
   double ms = 0;
   std::size_t points_in = 0;
   std::size_t points_out = 0;
+  bool reused = false;  // outputs taken from the previous pass (same inputs)
   std::vector<std::string> notes;
 };
 
@@ -66,6 +67,9 @@ class LADDERFLOW_API Executor {
 
   const ValidatedGraph& graph_;
   std::vector<std::shared_ptr<Node>> nodes_;
+  // Per node, the inputs of its last run: equal values (the same shared
+  // payloads) let a later pass reuse the outputs.
+  std::vector<std::map<std::string, Value>> previous_inputs_;
 };
 
 // Resolves `threads` = 0 to the number of cores.

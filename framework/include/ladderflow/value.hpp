@@ -66,11 +66,19 @@ class LADDERFLOW_API Value {
   template <class T>
   static Value of(T payload);
 
+  // A cloud tagged `cloud_normals` even when it has no points (an empty
+  // cloud has a normal for each of its points). Throws unless the sizes match.
+  static Value cloud_with_normals(PointCloud cloud);
+
   bool empty() const { return !data_; }
   PortType type() const { return type_; }
 
   // Number of points for cloud-like values, 0 otherwise (for logs).
   std::size_t point_count() const;
+
+  // The same payload (not merely an equal one).
+  bool operator==(const Value& other) const { return type_ == other.type_ && data_ == other.data_; }
+  bool operator!=(const Value& other) const { return !(*this == other); }
 
   template <class T>
   const T& get() const {

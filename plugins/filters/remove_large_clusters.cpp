@@ -1,0 +1,66 @@
+// filters.remove_large_clusters: the paper's non-planar large-cluster
+// removal (section 2.2.2): Euclidean clusters too thick across their
+// best-fit plane to be a ladder (drums, crates seen on two faces) and large
+// enough to matter are removed. A ladder is one flat cluster: its thickness
+// is its rail depth, a few centimetres against metres of height. The
+// thickness is a quantile, not the covariance, so that mixed pixels strung
+// behind the rails do not make a ladder look thick.
+//
+//   - id: nonplanar
+//     type: filters.remove_large_clusters
+//     params: {tolerance_m: 0.05, max_thickness_m: 0.10, min_extent_m: 0.3}
+#include "../common/cloud_ops.hpp"
+#include "../common/euclidean_clusters.hpp"
+#include "../common/point_shape.hpp"
+#include "ladderflow/plugin.hpp"
+
+namespace ladderflow {
+namespace {
+
+class RemoveLargeClusters : public Node {
+ public:
+  static Contract contract() {
+    Contract c("filters.remove_large_clusters", "Removes large non-planar Euclidean clusters (drums, crates).");
+    c.input("in", PortType::Cloud, "the cloud");
+    c.output("out", PortType::Cloud, "the points of the clusters kept");
+    c.output("removed", PortType::Integer, "clusters removed");
+    c.real("tolerance_m", 0.05, "Euclidean cluster distance").range(0.001, 10).with_unit("m");
+    c.real("max_thickness_m", 0.10,
+           "a cluster is non-planar when it is thicker than this across its best-fit plane (twice the 90th percentile distance)")
+        .range(0, 100).with_unit("m");
+    c.real("min_extent_m", 0.3, "a cluster is large when its longest side reaches this").range(0, 100).with_unit("m");
+    return c;
+  }
+
+  void configure(const Params& p) override {
+    tolerance_ = p.real("tolerance_m");
+    max_thickness_ = p.real("max_thickness_m");
+    min_extent_ = p.real("min_extent_m");
+  }
+
+  void process(ProcessContext& context) override {
+    const auto& cloud = context.input<PointCloud>("in");
+    std::vector<int> kept;
+    std::int64_t removed = 0;
+    for (const auto& cluster : euclidean_clusters(cloud, tolerance_)) {
+      const PointShape shape = point_shape(cloud.points, cluster);
+      const bool non_planar = robust_thickness(cloud.points, cluster, shape) > max_thickness_;
+      const bool large = shape.extent[0] >= min_extent_;
+      if (non_planar && large && cluster.size() >= 3) {
+        ++removed;
+        continue;
+      }
+      kept.insert(kept.end(), cluster.begin(), cluster.end());
+    }
+    std::sort(kept.begin(), kept.end());
+    context.output("out", select(cloud, kept));
+    context.output("removed", removed);
+  }
+
+ private:
+  double tolerance_ = 0.05, max_thickness_ = 0.10, min_extent_ = 0.3;
+};
+
+}  // namespace
+LADDERFLOW_REGISTER_NODE(RemoveLargeClusters)
+}  // namespace ladderflow

@@ -1,0 +1,142 @@
+// filters.remove_planes: the paper's large-plane removal (section 2.2.2):
+// floors and walls go, a ladder stays. Repeated RANSAC plane fits (PCL
+// SACSegmentation); a plane is "large" when its inliers cover at least
+// `min_area_m2` of its surface (counted on a `cell_m` grid in the plane),
+// or at least `min_dense_area_m2` while filling `min_fill` of the
+// rectangle they span (the floor patch inside the small step-2 box).
+// Counting covered area instead of points is what keeps a ladder: its
+// front face is a plane too, with as many points as a small wall, but its
+// rails and rungs cover only a fifth or so of the rectangle they span.
+//
+//   - id: planes
+//     type: filters.remove_planes
+//     params: {distance_m: 0.02, min_area_m2: 1.5, seed: "${seed}"}
+#include <pcl/ModelCoefficients.h>
+#include <pcl/sample_consensus/method_types.h>
+#include <pcl/sample_consensus/model_types.h>
+#include <pcl/segmentation/sac_segmentation.h>
+
+#include <cmath>
+#include <cstdio>
+#include <set>
+
+#include "../common/cloud_ops.hpp"
+#include "../common/pcl_conversions.hpp"
+#include "../common/seeded_order.hpp"
+#include "ladderflow/plugin.hpp"
+
+namespace ladderflow {
+namespace {
+
+class RemovePlanes : public Node {
+ public:
+  static Contract contract() {
+    Contract c("filters.remove_planes", "Removes large planes (floors, walls) found by repeated RANSAC fits.");
+    c.input("in", PortType::Cloud, "the cloud");
+    c.output("out", PortType::Cloud, "the points not on a large plane");
+    c.output("planes", PortType::Integer, "how many planes were removed");
+    c.real("distance_m", 0.02, "RANSAC inlier distance to the plane").range(0.001, 1.0).with_unit("m");
+    c.real("min_area_m2", 1.5, "a plane whose inliers cover at least this much is removed").range(0.0, 1e6).with_unit("m^2");
+    c.real("min_dense_area_m2", 0.3, "... or this much, if it fills min_fill of its bounding rectangle").range(0.0, 1e6).with_unit("m^2");
+    c.real("min_fill", 0.5, "covered share of the bounding rectangle that makes a plane dense").range(0.0, 1.0);
+    c.real("cell_m", 0.02, "grid cell for measuring the covered area").range(0.001, 1.0).with_unit("m");
+    c.integer("min_inliers", 200, "stop when the best remaining plane has fewer inliers").range(3, 1e9);
+    c.integer("max_planes", 12, "at most this many RANSAC fits").range(1, 1000);
+    c.integer("max_iterations", 500, "RANSAC iterations per fit").range(1, 1e7);
+    c.integer("seed", 1, "random seed (orders the points PCL samples from)").range(0, 4294967295.0);
+    return c;
+  }
+
+  void configure(const Params& p) override {
+    distance_ = p.real("distance_m");
+    min_area_ = p.real("min_area_m2");
+    cell_ = p.real("cell_m");
+    min_dense_area_ = p.real("min_dense_area_m2");
+    min_fill_ = p.real("min_fill");
+    min_inliers_ = p.integer("min_inliers");
+    max_planes_ = p.integer("max_planes");
+    max_iterations_ = p.integer("max_iterations");
+    seed_ = static_cast<std::uint64_t>(p.integer("seed"));
+  }
+
+  void process(ProcessContext& context) override {
+    const auto& cloud = context.input<PointCloud>("in");
+    const auto pcl_cloud = pcl_bridge::to_pcl(cloud);
+    std::vector<char> removed(cloud.size(), 0), set_aside(cloud.size(), 0);
+    std::int64_t planes = 0;
+    for (std::int64_t fit = 0; fit < max_planes_; ++fit) {
+      // Candidates: not removed, not on a small plane already seen.
+      std::vector<int> remaining;
+      for (int i : seeded_permutation(cloud.size(), seed_ + static_cast<std::uint64_t>(fit)))
+        if (!removed[i] && !set_aside[i]) remaining.push_back(i);
+      if (static_cast<std::int64_t>(remaining.size()) < min_inliers_) break;
+      pcl::SACSegmentation<pcl::PointXYZ> sac;
+      sac.setModelType(pcl::SACMODEL_PLANE);
+      sac.setMethodType(pcl::SAC_RANSAC);
+      sac.setDistanceThreshold(distance_);
+      sac.setMaxIterations(static_cast<int>(max_iterations_));
+      sac.setInputCloud(pcl_cloud);
+      sac.setIndices(pcl::make_shared<pcl::Indices>(remaining.begin(), remaining.end()));
+      pcl::PointIndices inliers;
+      pcl::ModelCoefficients coefficients;
+      sac.segment(inliers, coefficients);
+      if (static_cast<std::int64_t>(inliers.indices.size()) < min_inliers_) break;
+      const Eigen::Vector3d normal(coefficients.values[0], coefficients.values[1], coefficients.values[2]);
+      const Coverage coverage = covered_area(cloud, inliers.indices, normal.normalized());
+      const bool large = coverage.area >= min_area_ ||
+                         (coverage.area >= min_dense_area_ && coverage.area >= min_fill_ * coverage.rectangle);
+      for (int i : inliers.indices) (large ? removed : set_aside)[i] = 1;
+      char line[160];
+      std::snprintf(line, sizeof(line), "plane %lld: %zu inliers, %.2f m^2 covered of %.2f m^2: %s",
+                    static_cast<long long>(fit + 1), inliers.indices.size(), coverage.area, coverage.rectangle,
+                    large ? "removed" : "kept");
+      context.note(line);
+      planes += large;
+    }
+    std::vector<int> kept;
+    for (std::size_t i = 0; i < cloud.size(); ++i)
+      if (!removed[i]) kept.push_back(static_cast<int>(i));
+    context.output("out", select(cloud, kept));
+    context.output("planes", planes);
+  }
+
+ private:
+  struct Coverage {
+    double area = 0;       // of the occupied cells
+    double rectangle = 0;  // of the inliers' bounding rectangle, in their principal axes
+  };
+
+  Coverage covered_area(const PointCloud& cloud, const std::vector<int>& indices, const Eigen::Vector3d& normal) const {
+    const Eigen::Vector3d u = normal.unitOrthogonal(), v = normal.cross(u);
+    std::vector<Eigen::Vector2d> flat;
+    flat.reserve(indices.size());
+    std::set<std::pair<long, long>> cells;
+    for (int i : indices) {
+      const Eigen::Vector3d p = cloud.points[i].cast<double>();
+      flat.emplace_back(p.dot(u), p.dot(v));
+      cells.emplace(static_cast<long>(std::floor(flat.back().x() / cell_)), static_cast<long>(std::floor(flat.back().y() / cell_)));
+    }
+    // The smallest bounding rectangle over orientations 2 deg apart: a
+    // square floor patch must not look half empty because it is seen
+    // askew (principal axes of a square are arbitrary).
+    double rectangle = 1e300;
+    for (int step = 0; step < 45; ++step) {
+      const double a = step * M_PI / 90.0, c = std::cos(a), s = std::sin(a);
+      double lo_u = 1e300, hi_u = -1e300, lo_v = 1e300, hi_v = -1e300;
+      for (const auto& q : flat) {
+        const double pu = c * q.x() + s * q.y(), pv = -s * q.x() + c * q.y();
+        lo_u = std::min(lo_u, pu), hi_u = std::max(hi_u, pu), lo_v = std::min(lo_v, pv), hi_v = std::max(hi_v, pv);
+      }
+      rectangle = std::min(rectangle, (hi_u - lo_u + cell_) * (hi_v - lo_v + cell_));
+    }
+    return {static_cast<double>(cells.size()) * cell_ * cell_, rectangle};
+  }
+
+  double distance_ = 0.02, min_area_ = 1.5, min_dense_area_ = 0.3, min_fill_ = 0.5, cell_ = 0.02;
+  std::int64_t min_inliers_ = 200, max_planes_ = 12, max_iterations_ = 500;
+  std::uint64_t seed_ = 1;
+};
+
+}  // namespace
+LADDERFLOW_REGISTER_NODE(RemovePlanes)
+}  // namespace ladderflow

@@ -1,0 +1,98 @@
+// registration.icp: the paper's rough estimation (section 2.2.4, Eq. 8):
+// PCL's IterativeClosestPoint aligning the model's key-points (source) to
+// the scene's (target). The result maps model-frame points into the sensor
+// frame: T_sensor_model.
+//
+// Without an `initial` pose (the paper gives none), ICP starts from the
+// model's key-point centroid moved onto the scene's, the model upright as
+// it is in its own frame (z up, like the sensor's), turned by
+// `initial_yaw_deg`. In the second pass of the ladder graphs a feedback
+// edge supplies the rough pose instead.
+//
+//   - id: icp
+//     type: registration.icp
+//     params: {max_correspondence_m: 1.0, max_iterations: 100}
+#include <pcl/registration/icp.h>
+
+#include "../common/pcl_conversions.hpp"
+#include "ladderflow/plugin.hpp"
+
+namespace ladderflow {
+namespace {
+
+pcl::PointCloud<pcl::PointXYZ>::Ptr to_pcl(const std::vector<Eigen::Vector3f>& points) {
+  auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  cloud->resize(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) (*cloud)[i].getVector3fMap() = points[i];
+  return cloud;
+}
+
+class Icp : public Node {
+ public:
+  static Contract contract() {
+    Contract c("registration.icp", "ICP of model key-points onto scene key-points (PCL IterativeClosestPoint, Eq. 8).");
+    c.input("source", PortType::Keypoints, "the model's key-points (model frame)");
+    c.input("target", PortType::Keypoints, "the scene's key-points (sensor frame)");
+    c.optional_input("initial", PortType::Pose, "the starting T_sensor_model (default: centroids aligned)");
+    c.output("pose", PortType::Pose, "T_sensor_model");
+    c.output("fitness", PortType::Scalar, "mean squared distance of matched key-points (PCL getFitnessScore), m^2");
+    c.output("converged", PortType::Boolean, "whether ICP converged");
+    c.real("max_correspondence_m", 1.0, "pairs farther apart are not matched").range(1e-6, 1e6).with_unit("m");
+    c.integer("max_iterations", 100, "ICP iterations").range(1, 1e6);
+    c.real("transformation_epsilon", 1e-8, "stop when the transform changes less than this").range(0, 1);
+    c.real("initial_yaw_deg", 0.0, "yaw of the model when no initial pose is given").range(-360, 360).with_unit("deg");
+    return c;
+  }
+
+  void configure(const Params& p) override {
+    max_distance_ = p.real("max_correspondence_m");
+    iterations_ = static_cast<int>(p.integer("max_iterations"));
+    epsilon_ = p.real("transformation_epsilon");
+    yaw_ = p.real("initial_yaw_deg") * M_PI / 180.0;
+  }
+
+  void process(ProcessContext& context) override {
+    const auto& source = context.input<KeypointSet>("source");
+    const auto& target = context.input<KeypointSet>("target");
+    Eigen::Matrix4f initial = Eigen::Matrix4f::Identity();
+    if (context.has_input("initial")) {
+      initial = context.input<Pose>("initial").matrix.cast<float>();
+    } else if (source.size() && target.size()) {
+      initial.topLeftCorner<3, 3>() = Eigen::AngleAxisf(static_cast<float>(yaw_), Eigen::Vector3f::UnitZ()).toRotationMatrix();
+      initial.topRightCorner<3, 1>() = centroid(target.points) - initial.topLeftCorner<3, 3>() * centroid(source.points);
+    }
+    if (source.size() < 3 || target.size() < 3) {
+      context.note("too few key-points for ICP (" + std::to_string(source.size()) + " model, " +
+                   std::to_string(target.size()) + " scene)");
+      context.output("pose", Pose{initial.cast<double>()});
+      context.output("fitness", std::numeric_limits<double>::infinity());
+      context.output("converged", false);
+      return;
+    }
+    pcl::IterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> icp;
+    icp.setInputSource(to_pcl(source.points));
+    icp.setInputTarget(to_pcl(target.points));
+    icp.setMaxCorrespondenceDistance(max_distance_);
+    icp.setMaximumIterations(iterations_);
+    icp.setTransformationEpsilon(epsilon_);
+    pcl::PointCloud<pcl::PointXYZ> aligned;
+    icp.align(aligned, initial);
+    context.output("pose", Pose{icp.getFinalTransformation().cast<double>()});
+    context.output("fitness", icp.getFitnessScore());
+    context.output("converged", icp.hasConverged());
+  }
+
+ private:
+  static Eigen::Vector3f centroid(const std::vector<Eigen::Vector3f>& points) {
+    Eigen::Vector3f sum = Eigen::Vector3f::Zero();
+    for (const auto& p : points) sum += p;
+    return sum / static_cast<float>(points.size());
+  }
+
+  double max_distance_ = 1.0, epsilon_ = 1e-8, yaw_ = 0;
+  int iterations_ = 100;
+};
+
+}  // namespace
+LADDERFLOW_REGISTER_NODE(Icp)
+}  // namespace ladderflow
