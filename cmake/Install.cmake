@@ -11,7 +11,7 @@ install(FILES framework/plugin_entry/plugin_entry.cpp DESTINATION ${CMAKE_INSTAL
 install(FILES cmake/LadderflowPlugin.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ladderflow)
 install(TARGETS ladderflow RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${LADDERFLOW_PLUGIN_OUTPUT_DIR}/ DESTINATION ${LADDERFLOW_PLUGIN_INSTALL_DIR}
-  FILES_MATCHING PATTERN "libladderflow_*.so" PATTERN "libladderflow_testing*" EXCLUDE PATTERN "libladderflow_abi_*" EXCLUDE)
+  FILES_MATCHING PATTERN "libladderflow_*.so")
 
 install(EXPORT ladderflowTargets NAMESPACE ladderflow:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ladderflow)
 configure_package_config_file(cmake/ladderflowConfig.cmake.in

@@ -25,3 +25,9 @@ target_compile_definitions(ladderflow_tests PRIVATE
 add_dependencies(ladderflow_tests ladderflow ladderflow_abi_mismatch
   ladderflow_testing ladderflow_io ladderflow_filters ladderflow_geometry)
 gtest_discover_tests(ladderflow_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+
+# A plugin built outside the tree against an install, dropped into
+# LADDERFLOW_PLUGIN_PATH.
+add_test(NAME InstallAndBuildExamplePlugin
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install_example.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/install_example)
