@@ -14,7 +14,10 @@ add_executable(ladderflow_tests
   unit/test_bad_graphs.cpp
   unit/test_plugin_registry.cpp
   unit/test_cli.cpp
-  unit/test_io.cpp)
+  unit/test_io.cpp
+  unit/test_geometry_plugins.cpp
+  unit/test_filter_plugins.cpp
+  unit/test_feature_plugins.cpp)
 target_link_libraries(ladderflow_tests PRIVATE ladderflow_framework GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(ladderflow_tests PRIVATE
   LADDERFLOW_CLI="$<TARGET_FILE:ladderflow>"
@@ -23,7 +26,7 @@ target_compile_definitions(ladderflow_tests PRIVATE
   LADDERFLOW_ABI_PLUGIN_DIR="${ABI_PLUGIN_DIR}")
 # The tests load plugins and run the CLI: build them first.
 add_dependencies(ladderflow_tests ladderflow ladderflow_abi_mismatch
-  ladderflow_testing ladderflow_io ladderflow_filters ladderflow_geometry)
+  ladderflow_testing ladderflow_io ladderflow_filters ladderflow_geometry ladderflow_features ladderflow_registration)
 gtest_discover_tests(ladderflow_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 
 # A plugin built outside the tree against an install, dropped into

@@ -1,0 +1,181 @@
+// Normals, 3D Vector Pair key-points, ICP and the model reader on small
+// inputs whose answers are known.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "../support/test_support.hpp"
+#include "ladderflow/single_node.hpp"
+
+using namespace ladderflow;
+
+namespace {
+
+std::map<std::string, Value> run(const std::string& type, const Params& params, std::map<std::string, Value> inputs) {
+  return run_single_node(test::registry(), type, params, std::move(inputs));
+}
+
+// Two perpendicular 1 m squares (a corner), every 2 cm.
+PointCloud corner() {
+  PointCloud cloud;
+  for (double a = 0; a < 1.0; a += 0.02)
+    for (double b = 0; b < 1.0; b += 0.02) {
+      cloud.points.emplace_back(2.0, a - 0.5, b);       // facing the sensor (-x)
+      cloud.points.emplace_back(2.0 + a, 0.5, b);       // a side wall
+    }
+  return cloud;
+}
+
+PointCloud with_normals(const PointCloud& cloud) {
+  Params params;
+  params.set("radius_m", 0.05);
+  return run("features.normals", params, {{"in", Value::of(cloud)}}).at("out").get<PointCloud>();
+}
+
+KeypointSet keypoints_of(const PointCloud& cloud, std::int64_t seed, double c = 1.0) {
+  Params params;
+  params.set("count", std::int64_t{200});
+  params.set("l1_m", 0.3);
+  params.set("l2_m", 0.2);
+  params.set("l_th_m", 0.03);
+  params.set("i_th", -1.0);  // keep every pair: this test checks the geometry, not the selection
+  params.set("c", c);
+  params.set("seed", seed);
+  return run("features.vector_pair_keypoints", params, {{"in", Value::cloud_with_normals(cloud)}})
+      .at("keypoints")
+      .get<KeypointSet>();
+}
+
+}  // namespace
+
+TEST(Normals, FitPlanesAndFaceTheViewpoint) {
+  const PointCloud cloud = with_normals(corner());
+  ASSERT_GT(cloud.size(), 4000u);
+  std::size_t checked = 0;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const auto& p = cloud.points[i];
+    if (std::abs(p.x() - 2.0f) < 1e-6f && p.y() < 0.4f && p.y() > -0.4f && p.z() > 0.1f && p.z() < 0.9f) {
+      EXPECT_GT(cloud.normals[i].dot(Eigen::Vector3f(-1, 0, 0)), 0.99f);  // toward the origin
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 1000u);
+}
+
+TEST(VectorPairKeypoints, EveryPairSatisfiesEquationOneAndSeven) {
+  const PointCloud cloud = with_normals(corner());
+  const KeypointSet keys = keypoints_of(cloud, 1, 1.0);
+  ASSERT_EQ(keys.size(), 200u);
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    EXPECT_TRUE(keys.points[i].isApprox(keys.centroids[i] + keys.features[i], 1e-5f));  // K = G + c S
+    EXPECT_LE(keys.features[i].cwiseAbs().maxCoeff(), 1.0f + 1e-5f);                     // dot products of unit vectors
+  }
+}
+
+TEST(VectorPairKeypoints, SameSeedSameKeypointsOtherSeedOthers) {
+  const PointCloud cloud = with_normals(corner());
+  const auto a = keypoints_of(cloud, 5), b = keypoints_of(cloud, 5), c = keypoints_of(cloud, 6);
+  EXPECT_EQ(a.points, b.points);
+  EXPECT_NE(a.points, c.points);
+}
+
+TEST(VectorPairKeypoints, SelectionKeepsRareObservablePairs) {
+  // With the paper's weights and threshold, a pair passes only when its
+  // feature bin is rare: on a single plane every pair shares one bin.
+  PointCloud plane;
+  for (double a = 0; a < 1.0; a += 0.02)
+    for (double b = 0; b < 1.0; b += 0.02) plane.points.emplace_back(2.0, a - 0.5, b);
+  Params params;
+  params.set("count", std::int64_t{100});
+  params.set("l1_m", 0.3);
+  params.set("l2_m", 0.2);
+  const auto out = run("features.vector_pair_keypoints", params, {{"in", Value::cloud_with_normals(with_normals(plane))}});
+  EXPECT_EQ(out.at("keypoints").get<KeypointSet>().size(), 0u);
+  EXPECT_GT(out.at("pairs").get<std::int64_t>(), 100);
+}
+
+TEST(Icp, RecoversAKnownMotion) {
+  KeypointSet target;
+  for (double a = 0; a < 1.0; a += 0.05)
+    for (double b = 0; b < 1.0; b += 0.05) {
+      target.points.emplace_back(a, b, 0.3 * std::sin(3 * a) + 0.2 * b * b);
+    }
+  Eigen::Matrix4d truth = Eigen::Matrix4d::Identity();
+  truth.topLeftCorner<3, 3>() = Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  truth.topRightCorner<3, 1>() = Eigen::Vector3d(0.05, -0.03, 0.02);
+  KeypointSet source;  // target = truth * source
+  const Eigen::Matrix4d inverse = truth.inverse();
+  for (const auto& p : target.points) source.points.push_back((inverse * p.cast<double>().homogeneous()).head<3>().cast<float>());
+  Params params;
+  params.set("max_correspondence_m", 0.3);
+  params.set("initial_yaw_deg", 0.0);
+  const auto out = run("registration.icp", params, {{"source", Value::of(source)}, {"target", Value::of(target)}});
+  EXPECT_TRUE(out.at("converged").get<bool>());
+  EXPECT_TRUE(out.at("pose").get<Pose>().matrix.isApprox(truth, 1e-3)) << out.at("pose").get<Pose>().matrix;
+  EXPECT_LT(out.at("fitness").get<double>(), 1e-6);
+}
+
+TEST(Icp, TooFewKeypointsIsNotFoundRatherThanAnError) {
+  Params params;
+  const auto out = run("registration.icp", params, {{"source", Value::of(KeypointSet{})}, {"target", Value::of(KeypointSet{})}});
+  EXPECT_FALSE(out.at("converged").get<bool>());
+}
+
+TEST(ReadModel, SamplesTheBundledStlWithNormalsAndSymmetries) {
+  Params params;
+  params.set("path", test::source_dir() + "/data/models/ladder.stl");
+  params.set("points", std::int64_t{5000});
+  const auto out = run("io.read_model", params, {});
+  const auto& model = out.at("model").get<Model>();
+  ASSERT_EQ(model.cloud.size(), 5000u);
+  ASSERT_TRUE(model.cloud.has_normals());
+  ASSERT_EQ(model.symmetries.size(), 2u);
+  EXPECT_DOUBLE_EQ(model.symmetries[1](0, 0), -1.0);
+  float top = 0, widest = 0;
+  for (const auto& p : model.cloud.points) top = std::max(top, p.z()), widest = std::max(widest, std::abs(p.x()));
+  EXPECT_NEAR(top, 3.0f, 0.01f);      // the default ladder is 3 m tall
+  EXPECT_NEAR(widest, 0.25f, 0.01f);  // 0.45 m between rails of 2.5 cm
+  // Same seed, same points.
+  EXPECT_EQ(run("io.read_model", params, {}).at("model").get<Model>().cloud.points, model.cloud.points);
+}
+
+TEST(ReadModel, ReadsPlyMeshesAndPointClouds) {
+  const std::string dir = test::temporary_dir("models");
+  ASSERT_EQ(test::run_cli("ladder-model " + dir + "/l.ply --height-m 2").status, 0);
+  Params params;
+  params.set("path", dir + "/l.ply");
+  params.set("points", std::int64_t{2000});
+  const auto& mesh_model = run("io.read_model", params, {}).at("model").get<Model>();
+  float top = 0;
+  for (const auto& p : mesh_model.cloud.points) top = std::max(top, p.z());
+  EXPECT_NEAR(top, 2.0f, 0.01f);
+  // A PCD of bare points: used as it is, normals estimated.
+  Params write;
+  write.set("path", dir + "/points.pcd");
+  PointCloud bare;
+  for (const auto& p : mesh_model.cloud.points) bare.points.push_back(p);
+  run_single_node(test::registry(), "io.write_cloud", write, {{"in", Value::of(bare)}});
+  params.set("path", dir + "/points.pcd");
+  const auto& cloud_model = run("io.read_model", params, {}).at("model").get<Model>();
+  EXPECT_EQ(cloud_model.cloud.size(), 2000u);
+  EXPECT_TRUE(cloud_model.cloud.has_normals());
+}
+
+TEST(ReadModel, BadFilesAreNamed) {
+  const std::string dir = test::temporary_dir("bad_models");
+  std::ofstream(dir + "/bad.stl") << "solid nothing\nendsolid\n";
+  std::ofstream(dir + "/m.step") << "ISO-10303-21;\n";
+  for (const auto& [file, message] : std::vector<std::pair<std::string, std::string>>{
+           {dir + "/bad.stl", "malformed or empty STL file"},
+           {dir + "/m.step", "unsupported model format '.step' (expected .stl, .ply, .obj or .pcd)"},
+           {dir + "/none.obj", "no such file"}}) {
+    Params params;
+    params.set("path", file);
+    try {
+      run("io.read_model", params, {});
+      FAIL() << file;
+    } catch (const std::runtime_error& e) {
+      EXPECT_EQ(std::string(e.what()), file + ": " + message);
+    }
+  }
+}
