@@ -14,11 +14,15 @@ add_executable(ladderflow_tests
   unit/test_bad_graphs.cpp
   unit/test_plugin_registry.cpp
   unit/test_cli.cpp
+  unit/test_cli_tools.cpp
   unit/test_io.cpp
   unit/test_geometry_plugins.cpp
   unit/test_filter_plugins.cpp
-  unit/test_feature_plugins.cpp)
-target_link_libraries(ladderflow_tests PRIVATE ladderflow_framework GTest::gtest_main nlohmann_json::nlohmann_json)
+  unit/test_feature_plugins.cpp
+  simulation/test_simulation.cpp
+  graphs/test_ladder_graphs.cpp)
+target_link_libraries(ladderflow_tests PRIVATE ladderflow_framework ladderflow_simulation ladderflow_evaluation
+  GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(ladderflow_tests PRIVATE
   LADDERFLOW_CLI="$<TARGET_FILE:ladderflow>"
   LADDERFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
