@@ -6,8 +6,8 @@ graph: ladder_paper
 doc: Rough-then-fine ladder pose from 3D Vector Pair key-points and ICP (the seed paper).
 passes: 2
 params:
-  scene: {default: data/scans/pattern1.pcd, doc: "the scan (PCD or PLY), sensor frame"}
-  model: {default: data/models/ladder.stl, doc: "the ladder model (STL, PLY, OBJ or PCD), model frame"}
+  scene: {default: "${graph_dir}/../data/scans/pattern1.pcd", doc: "the scan (PCD or PLY), sensor frame"}
+  model: {default: "${graph_dir}/../data/models/ladder.stl", doc: "the ladder model (STL, PLY, OBJ or PCD), model frame"}
   seed: {default: 1, doc: seed of every random stage}
   c: {default: 1.0, doc: "Eq. (7) coefficient: K = G + c S"}
 

@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <functional>
 #include <set>
 
@@ -90,6 +91,11 @@ class Validator {
   }
 
   void resolve_graph_params() {
+    // Built in: the folder of the graph file, so a graph can name files
+    // beside it whatever the working directory (${graph_dir}/../data/...).
+    const std::string graph_dir =
+        graph_.file.empty() ? "." : std::filesystem::absolute(graph_.file).parent_path().lexically_normal().string();
+    result_.params["graph_dir"] = graph_dir;
     std::set<std::string> declared;
     for (const auto& param : graph_.params) {
       if (!declared.insert(param.name).second) {
@@ -100,7 +106,9 @@ class Validator {
       if (override_it != overrides_.end()) {
         result_.params[param.name] = override_it->second;
       } else if (param.default_value && param.default_value->kind == RawValue::Kind::Scalar) {
-        result_.params[param.name] = param.default_value->scalar;
+        std::string value = param.default_value->scalar;
+        for (std::size_t at; (at = value.find("${graph_dir}")) != std::string::npos;) value.replace(at, 12, graph_dir);
+        result_.params[param.name] = value;
       } else if (param.default_value && param.default_value->kind != RawValue::Kind::Null) {
         fail(param.where, "graph parameter '" + param.name + "' must have a single value as its default");
       } else {

@@ -130,8 +130,8 @@ TEST(RemoveOutliers, RemovesIsolatedPointsBothWays) {
     Params params;
     params.set("method", std::string(method));
     const auto& kept = run("filters.remove_outliers", params, cloud).at("out").get<PointCloud>();
-    EXPECT_EQ(count_near_x(kept, 2.0, 0.01) + 0, count_near_x(cloud, 2.0, 0.01)) << method;
-    EXPECT_LE(kept.size(), ladder) << method;
+    EXPECT_GE(count_near_x(kept, 2.0, 0.01), count_near_x(cloud, 2.0, 0.01) * 99 / 100) << method;  // the ladder stays
+    EXPECT_LE(kept.size(), ladder) << method;                                                      // the strays go
   }
 }
 

@@ -114,3 +114,10 @@ TEST(Validator, NearestNamesPrefersSmallEdits) {
   EXPECT_EQ(nearest_names("voxel_grid", known), (std::vector<std::string>{"filters.voxel_grid"}));
   EXPECT_TRUE(nearest_names("registration.icp", known).empty());
 }
+
+TEST(Validator, GraphDirIsTheGraphFilesFolder) {
+  const auto graph = validate_graph(parse_graph_text("params: {scan: '${graph_dir}/s.pcd'}\nnodes:\n  - {id: r, type: io.read_cloud, params: {path: '${scan}'}}\n",
+                                                     "/srv/graphs/g.yaml"),
+                                    ladderflow::test::registry());
+  EXPECT_EQ(graph.nodes[0].params.string("path"), "/srv/graphs/s.pcd");
+}
