@@ -15,7 +15,8 @@ ladderflow_add_plugin(testing SOURCES
 ladderflow_add_plugin(geometry SOURCES
   geometry/box_from_pose.cpp
   geometry/transform_cloud.cpp
-  geometry/compose_poses.cpp)
+  geometry/compose_poses.cpp
+  geometry/select_pose.cpp)
 
 ladderflow_add_plugin(io SOURCES
   io/cloud_file.cpp
@@ -43,9 +44,15 @@ ladderflow_add_plugin(features SOURCES
 
 ladderflow_add_plugin(registration SOURCES
   registration/icp.cpp
+  registration/icp_cloud.cpp
+  registration/ladder_axis.cpp
   LIBRARIES ${LADDERFLOW_PCL_LIBRARIES})
 
-foreach(family io filters features registration)
+ladderflow_add_plugin(verification SOURCES
+  verification/model_coverage.cpp
+  LIBRARIES ${LADDERFLOW_PCL_LIBRARIES})
+
+foreach(family io filters features registration verification)
   target_include_directories(ladderflow_${family} PRIVATE ${PCL_INCLUDE_DIRS})
   target_compile_definitions(ladderflow_${family} PRIVATE ${PCL_DEFINITIONS})
 endforeach()

@@ -18,6 +18,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <set>
 
 #include "../common/cloud_ops.hpp"
@@ -35,6 +36,8 @@ class RemovePlanes : public Node {
     c.input("in", PortType::Cloud, "the cloud");
     c.output("out", PortType::Cloud, "the points not on a large plane");
     c.output("planes", PortType::Integer, "how many planes were removed");
+    c.output("floor_z_m", PortType::Scalar,
+             "height (cloud frame z) of the lowest removed plane within 15 deg of horizontal: the floor; NaN if none");
     c.real("distance_m", 0.02, "RANSAC inlier distance to the plane").range(0.001, 1.0).with_unit("m");
     c.real("min_area_m2", 1.5, "a plane whose inliers cover at least this much is removed").range(0.0, 1e6).with_unit("m^2");
     c.real("min_dense_area_m2", 0.3, "... or this much, if it fills min_fill of its bounding rectangle").range(0.0, 1e6).with_unit("m^2");
@@ -42,6 +45,7 @@ class RemovePlanes : public Node {
     c.real("cell_m", 0.02, "grid cell for measuring the covered area").range(0.001, 1.0).with_unit("m");
     c.integer("min_inliers", 200, "stop when the best remaining plane has fewer inliers").range(3, 1e9);
     c.integer("max_planes", 12, "at most this many RANSAC fits").range(1, 1000);
+    c.integer("max_kept_planes", 4, "stop after this many planes too small to remove (each costs a full RANSAC run)").range(0, 1000);
     c.integer("max_iterations", 500, "RANSAC iterations per fit").range(1, 1e7);
     c.integer("seed", 1, "random seed (orders the points PCL samples from)").range(0, 4294967295.0);
     return c;
@@ -55,6 +59,7 @@ class RemovePlanes : public Node {
     min_fill_ = p.real("min_fill");
     min_inliers_ = p.integer("min_inliers");
     max_planes_ = p.integer("max_planes");
+    max_kept_ = p.integer("max_kept_planes");
     max_iterations_ = p.integer("max_iterations");
     seed_ = static_cast<std::uint64_t>(p.integer("seed"));
   }
@@ -64,6 +69,8 @@ class RemovePlanes : public Node {
     const auto pcl_cloud = pcl_bridge::to_pcl(cloud);
     std::vector<char> removed(cloud.size(), 0), set_aside(cloud.size(), 0);
     std::int64_t planes = 0;
+    double floor_z = std::numeric_limits<double>::quiet_NaN();
+    std::int64_t kept_planes = 0;
     for (std::int64_t fit = 0; fit < max_planes_; ++fit) {
       // Candidates: not removed, not on a small plane already seen.
       std::vector<int> remaining;
@@ -91,13 +98,22 @@ class RemovePlanes : public Node {
                     static_cast<long long>(fit + 1), inliers.indices.size(), coverage.area, coverage.rectangle,
                     large ? "removed" : "kept");
       context.note(line);
+      if (kept_planes > max_kept_) break;
       planes += large;
+      kept_planes += !large;
+      if (large && std::abs(normal.normalized().z()) > std::cos(15.0 * M_PI / 180.0)) {
+        double z = 0;
+        for (int i : inliers.indices) z += cloud.points[i].z();
+        z /= static_cast<double>(inliers.indices.size());
+        if (std::isnan(floor_z) || z < floor_z) floor_z = z;
+      }
     }
     std::vector<int> kept;
     for (std::size_t i = 0; i < cloud.size(); ++i)
       if (!removed[i]) kept.push_back(static_cast<int>(i));
     context.output("out", select(cloud, kept));
     context.output("planes", planes);
+    context.output("floor_z_m", floor_z);
   }
 
  private:
@@ -133,7 +149,7 @@ class RemovePlanes : public Node {
   }
 
   double distance_ = 0.02, min_area_ = 1.5, min_dense_area_ = 0.3, min_fill_ = 0.5, cell_ = 0.02;
-  std::int64_t min_inliers_ = 200, max_planes_ = 12, max_iterations_ = 500;
+  std::int64_t min_inliers_ = 200, max_planes_ = 12, max_kept_ = 4, max_iterations_ = 500;
   std::uint64_t seed_ = 1;
 };
 

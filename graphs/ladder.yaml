@@ -1,0 +1,108 @@
+# ladderflow's default ladder detector: two steps in one graph.
+#   Pass 1 (rough): the paper's candidate extraction (planes, drums, patches
+#     and noise removed), then registration.ladder_axis: a pose from each
+#     flat, upright, model-wide cluster standing on the floor.
+#   Pass 2 (fine): a feedback edge places a box at the rough pose; the
+#     visible side of the model is fitted to the points inside it by
+#     point-to-plane ICP, snapped to the floor, and verified: `found` is
+#     false when the scan does not confirm enough of the model.
+# The rough branch does not depend on the feedback, so pass 2 reuses it.
+graph: ladder
+doc: Rough ladder hypotheses from cluster shape under gravity and floor priors, fine point-to-plane ICP, verification.
+passes: 2
+params:
+  scene: {default: "${graph_dir}/../data/scans/pattern1.pcd", doc: "the scan (PCD or PLY), sensor frame"}
+  model: {default: "${graph_dir}/../data/models/ladder.stl", doc: "the ladder model (STL, PLY, OBJ or PCD), model frame"}
+  seed: {default: 1, doc: seed of every random stage}
+  min_coverage: {default: 0.5, doc: share of the visible model the scan must confirm}
+
+nodes:
+  - id: scan
+    type: io.read_cloud
+    params: {path: "${scene}"}
+  - id: model
+    type: io.read_model
+    params: {path: "${model}", points: 5000, seed: "${seed}"}
+
+  # --- pass 1: rough ---
+  - id: search_volume            # 0.3 to 8.3 m ahead, 12 m wide, floor to 4 m above the sensor
+    type: filters.crop_box
+    params: {center_m: [4.3, 0.0, 0.5], size_m: [8.0, 12.0, 7.0]}
+  - id: downsample
+    type: filters.voxel_grid
+    params: {leaf_m: 0.02}
+  - id: planes
+    type: filters.remove_planes
+    params: {distance_m: 0.02, min_area_m2: 1.5, max_kept_planes: 3, seed: "${seed}"}
+  - id: nonplanar
+    type: filters.remove_large_clusters
+    params: {tolerance_m: 0.05, max_thickness_m: 0.10, min_extent_m: 0.3}
+  - id: patches
+    type: filters.remove_small_patches
+    params: {tolerance_m: 0.05, min_extent_m: 0.8, min_points: 20}
+  - id: noise
+    type: filters.remove_outliers
+    params: {method: radius, radius_m: 0.05, min_neighbours: 3}
+  - id: hypotheses
+    type: registration.ladder_axis
+    params: {tolerance_m: 0.06, min_points: 20, max_lean_deg: 30}
+
+  # --- pass 2: fine, in a box at the rough pose ---
+  - id: roi
+    type: geometry.box_from_pose
+    params:
+      size_m: [1.0, 1.0, 4.0]
+      center_in_model_m: [0.0, 0.0, 1.7]
+      follow_yaw: true
+      fallback_size_m: [0.0, 0.0, 0.0]   # pass 1 has no pose: nothing to refine yet
+  - id: fine_crop
+    type: filters.crop_box
+  - id: fine_downsample
+    type: filters.voxel_grid
+    params: {leaf_m: 0.01}
+  - id: fine_normals
+    type: features.normals
+    params: {radius_m: 0.03, viewpoint_m: [0, 0, 0]}
+  - id: start
+    type: geometry.select_pose
+  - id: refine
+    type: registration.icp_cloud
+    params: {distances_m: [0.08, 0.04, 0.02], iterations: 8}
+  - id: verify
+    type: verification.model_coverage
+    params: {inlier_m: 0.03, min_coverage: "${min_coverage}"}
+
+edges:
+  - scan.out -> search_volume.in
+  - search_volume.out -> downsample.in
+  - downsample.out -> planes.in
+  - planes.out -> nonplanar.in
+  - nonplanar.out -> patches.in
+  - patches.out -> noise.in
+  - noise.out -> hypotheses.candidates
+  - model.model -> hypotheses.model
+  - planes.floor_z_m -> hypotheses.floor_z
+  - scan.out -> fine_crop.in
+  - roi.box -> fine_crop.box
+  - fine_crop.out -> fine_downsample.in
+  - fine_downsample.out -> fine_normals.in
+  - hypotheses.pose -> start.fallback
+  - start.pose -> refine.initial
+  - model.cloud -> refine.model
+  - fine_normals.out -> refine.scene
+  - planes.floor_z_m -> refine.floor_z
+  - model.cloud -> verify.model
+  - fine_downsample.out -> verify.scene
+  - refine.pose -> verify.pose
+  - hypotheses.found -> verify.hypothesis
+  # The feedback edges: pass 2's box and starting pose come from pass 1.
+  - {from: refine.pose, to: roi.pose, feedback: true, initial: null}
+  - {from: refine.pose, to: start.preferred, feedback: true, initial: null}
+
+outputs:
+  pose: refine.pose
+  found: verify.found
+  score: verify.score
+  reason: verify.reason
+  rough_pose: hypotheses.pose
+  model: model.model

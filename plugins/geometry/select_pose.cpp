@@ -1,0 +1,36 @@
+// geometry.select_pose: the `preferred` pose when it has a value, else the
+// `fallback`. With a feedback edge into `preferred` (first-pass value
+// null), pass 1 starts from a fresh estimate and every later pass from the
+// previous pass's result.
+//
+//   - id: start
+//     type: geometry.select_pose
+//   edges:
+//     - hypotheses.pose -> start.fallback
+//     - {from: refine.pose, to: start.preferred, feedback: true, initial: null}
+#include "ladderflow/plugin.hpp"
+
+namespace ladderflow {
+namespace {
+
+class SelectPose : public Node {
+ public:
+  static Contract contract() {
+    Contract c("geometry.select_pose", "The preferred pose if given, else the fallback.");
+    c.optional_input("preferred", PortType::Pose, "used when it has a value");
+    c.input("fallback", PortType::Pose, "used otherwise");
+    c.output("pose", PortType::Pose, "the pose chosen");
+    c.output("used_preferred", PortType::Boolean, "whether it was the preferred one");
+    return c;
+  }
+
+  void process(ProcessContext& context) override {
+    const bool preferred = context.has_input("preferred");
+    context.set_output("pose", context.input_value(preferred ? "preferred" : "fallback"));
+    context.output("used_preferred", preferred);
+  }
+};
+
+}  // namespace
+LADDERFLOW_REGISTER_NODE(SelectPose)
+}  // namespace ladderflow

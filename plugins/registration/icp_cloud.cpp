@@ -1,0 +1,103 @@
+// registration.icp_cloud: fine refinement on full-resolution points (issue:
+// "step 2, inside the small box"): point-to-plane ICP (PCL
+// IterativeClosestPointWithNormals) of the side of the model the sensor can
+// see onto the scene, with a shrinking correspondence distance so that
+// clutter near the ladder stops pulling once the fit is close (a
+// hard-threshold robust kernel). With `floor_z`, the result slides along
+// its rails until the foot is on the floor again.
+//
+//   - id: refine
+//     type: registration.icp_cloud
+//     params: {distances_m: [0.08, 0.04, 0.02]}
+#include <pcl/registration/icp.h>
+
+#include "../common/visible_model.hpp"
+#include "ladderflow/plugin.hpp"
+
+namespace ladderflow {
+namespace {
+
+class IcpCloud : public Node {
+ public:
+  static Contract contract() {
+    Contract c("registration.icp_cloud", "Point-to-plane ICP of the visible model side onto scene points (PCL), robust schedule.");
+    c.input("model", PortType::CloudNormals, "model points with outward normals, model frame");
+    c.input("scene", PortType::CloudNormals, "scene points with normals, sensor frame");
+    c.input("initial", PortType::Pose, "starting T_sensor_model");
+    c.optional_input("floor_z", PortType::Scalar, "floor height in the sensor frame (NaN: unknown)");
+    c.output("pose", PortType::Pose, "refined T_sensor_model");
+    c.output("rms_m", PortType::Scalar, "RMS distance of the final correspondences");
+    c.output("converged", PortType::Boolean, "whether the last stage converged");
+    c.reals("distances_m", {0.08, 0.04, 0.02}, "correspondence distance of each stage, largest first").range(1e-4, 10).with_unit("m");
+    c.integer("iterations", 15, "ICP iterations per stage").range(1, 10000);
+    c.boolean("snap_to_floor", true, "slide the result along its z axis so its origin is on the floor");
+    return c;
+  }
+
+  void configure(const Params& p) override {
+    distances_ = p.reals("distances_m");
+    if (distances_.empty()) throw std::invalid_argument("distances_m needs at least one distance");
+    iterations_ = static_cast<int>(p.integer("iterations"));
+    snap_ = p.boolean("snap_to_floor");
+  }
+
+  void process(ProcessContext& context) override {
+    const auto& model = context.input<PointCloud>("model");
+    const auto& scene = context.input<PointCloud>("scene");
+    Eigen::Matrix4d pose = context.input<Pose>("initial").matrix;
+    double rms = std::numeric_limits<double>::infinity();
+    bool converged = false;
+    auto target = pcl::make_shared<pcl::PointCloud<pcl::PointNormal>>();
+    for (std::size_t i = 0; i < scene.size(); ++i) {
+      pcl::PointNormal q;
+      q.getVector3fMap() = scene.points[i];
+      q.getNormalVector3fMap() = scene.normals[i];
+      target->push_back(q);
+    }
+    if (target->size() >= 10) {
+      for (double distance : distances_) {
+        // The visible side for the current pose, in the sensor frame; ICP
+        // then finds the correction D with pose <- D * pose.
+        const PosedPoints visible = visible_model_points(model, pose);
+        if (visible.points.size() < 10) break;
+        auto source = pcl::make_shared<pcl::PointCloud<pcl::PointNormal>>();
+        for (std::size_t i = 0; i < visible.points.size(); ++i) {
+          pcl::PointNormal s;
+          s.getVector3fMap() = visible.points[i];
+          s.getNormalVector3fMap() = visible.normals[i];
+          source->push_back(s);
+        }
+        pcl::IterativeClosestPointWithNormals<pcl::PointNormal, pcl::PointNormal> icp;
+        icp.setInputSource(source);
+        icp.setInputTarget(target);
+        icp.setMaxCorrespondenceDistance(distance);
+        icp.setMaximumIterations(iterations_);
+        icp.setTransformationEpsilon(1e-10);
+        pcl::PointCloud<pcl::PointNormal> aligned;
+        icp.align(aligned);
+        converged = icp.hasConverged();
+        if (!converged) break;
+        pose = icp.getFinalTransformation().cast<double>() * pose;
+        rms = std::sqrt(icp.getFitnessScore(distance));
+      }
+    }
+    if (snap_ && context.has_input("floor_z")) {
+      const double floor_z = context.input<double>("floor_z");
+      const Eigen::Vector3d up = pose.block<3, 1>(0, 2);
+      if (std::isfinite(floor_z) && std::abs(up.z()) > 0.5)
+        pose.block<3, 1>(0, 3) += ((floor_z - pose(2, 3)) / up.z()) * up;
+    }
+    context.output("pose", Pose{pose});
+    context.output("rms_m", rms);
+    context.output("converged", converged);
+  }
+
+ private:
+  std::vector<double> distances_;
+  int iterations_ = 15;
+  bool snap_ = true;
+};
+
+}  // namespace
+LADDERFLOW_REGISTER_NODE(IcpCloud)
+}  // namespace ladderflow
