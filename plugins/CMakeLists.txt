@@ -46,6 +46,7 @@ ladderflow_add_plugin(registration SOURCES
   registration/icp.cpp
   registration/icp_cloud.cpp
   registration/ladder_axis.cpp
+  registration/fpfh_ransac.cpp
   LIBRARIES ${LADDERFLOW_PCL_LIBRARIES})
 
 ladderflow_add_plugin(verification SOURCES
