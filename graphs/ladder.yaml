@@ -45,7 +45,7 @@ nodes:
     params: {method: radius, radius_m: 0.05, min_neighbours: 3}
   - id: hypotheses
     type: registration.ladder_axis
-    params: {tolerance_m: 0.06, min_points: 20, max_lean_deg: 30}
+    params: {tolerance_m: 0.12, min_points: 20, max_lean_deg: 30}
 
   # --- pass 2: fine, in a box at the rough pose ---
   - id: roi

@@ -34,6 +34,8 @@ class ModelCoverage : public Node {
     c.real("inlier_m", 0.03, "a model point is confirmed by a scene point this close").range(1e-4, 1).with_unit("m");
     c.real("min_coverage", 0.5, "share of visible model points that must be confirmed").range(0, 1);
     c.integer("min_visible", 150, "fewer visible model points is too little to judge").range(1, 1e9);
+    c.real("hole_grid_m", 0.03, "spacing of the samples of the model's holes").range(0.001, 1).with_unit("m");
+    c.real("max_hole_occupancy", 0.25, "share of hole samples the scene may fill (a wall fills them all)").range(0, 1);
     c.real("max_range_m", 30, "model points beyond the sensor's range are not expected").range(0.1, 1e4).with_unit("m");
     return c;
   }
@@ -43,6 +45,8 @@ class ModelCoverage : public Node {
     min_coverage_ = p.real("min_coverage");
     min_visible_ = static_cast<std::size_t>(p.integer("min_visible"));
     max_range_ = p.real("max_range_m");
+    hole_grid_ = p.real("hole_grid_m");
+    max_hole_occupancy_ = p.real("max_hole_occupancy");
   }
 
   void process(ProcessContext& context) override {
@@ -74,14 +78,47 @@ class ModelCoverage : public Node {
         ++confirmed;
     }
     const double coverage = static_cast<double>(confirmed) / static_cast<double>(expected.size());
-    char text[200];
-    std::snprintf(text, sizeof(text), "%.0f%% of %zu visible model points confirmed within %.0f mm (need %.0f%%)",
-                  100 * coverage, expected.size(), 1000 * inlier_, 100 * min_coverage_);
-    finish(coverage >= min_coverage_, coverage, text);
+    // The holes: scene points there mean a surface where the model is open.
+    std::size_t holes = 0, filled = 0;
+    for (const auto& h : hole_samples(model)) {
+      const Eigen::Vector3d p = (pose * h.cast<double>().homogeneous()).head<3>();
+      if (p.norm() > max_range_) continue;
+      ++holes;
+      if (tree.nearestKSearch(pcl::PointXYZ(p.x(), p.y(), p.z()), 1, index, squared) > 0 && squared[0] <= inlier_ * inlier_)
+        ++filled;
+    }
+    const double occupancy = holes ? static_cast<double>(filled) / static_cast<double>(holes) : 0.0;
+    char text[260];
+    std::snprintf(text, sizeof(text),
+                  "%.0f%% of %zu visible model points confirmed within %.0f mm (need %.0f%%); "
+                  "%.0f%% of %zu hole samples filled (allow %.0f%%)",
+                  100 * coverage, expected.size(), 1000 * inlier_, 100 * min_coverage_, 100 * occupancy, holes,
+                  100 * max_hole_occupancy_);
+    const bool found = coverage >= min_coverage_ && occupancy <= max_hole_occupancy_;
+    finish(found, found ? coverage : std::min(coverage, 1.0 - occupancy), text);
   }
 
  private:
-  double inlier_ = 0.03, min_coverage_ = 0.5, max_range_ = 30;
+  // Grid points on the model's plane y = 0, inside its x-z extent, farther
+  // than two grid steps from every model point.
+  std::vector<Eigen::Vector3f> hole_samples(const PointCloud& model) const {
+    std::vector<Eigen::Vector3f> samples;
+    if (model.size() == 0) return samples;
+    Eigen::Vector3f lo = model.points[0], hi = model.points[0];
+    for (const auto& p : model.points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    pcl::KdTreeFLANN<pcl::PointXYZ> tree;
+    tree.setInputCloud(pcl_bridge::to_pcl(model));
+    pcl::Indices index(1);
+    std::vector<float> squared(1);
+    const float step = static_cast<float>(hole_grid_), clearance = 2 * step;
+    for (float x = lo.x() + step; x < hi.x() - step; x += step)
+      for (float z = lo.z() + step; z < hi.z() - step; z += step)
+        if (tree.nearestKSearch(pcl::PointXYZ(x, 0.f, z), 1, index, squared) > 0 && squared[0] > clearance * clearance)
+          samples.emplace_back(x, 0.f, z);
+    return samples;
+  }
+
+  double inlier_ = 0.03, min_coverage_ = 0.5, max_range_ = 30, hole_grid_ = 0.03, max_hole_occupancy_ = 0.25;
   std::size_t min_visible_ = 150;
 };
 
