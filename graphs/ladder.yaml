@@ -68,6 +68,8 @@ nodes:
   - id: refine
     type: registration.icp_cloud
     params: {distances_m: [0.08, 0.04, 0.02], iterations: 8}
+  - id: describe                 # rungs, pitch, width, lean, foot, face normal: for the climbing planner
+    type: geometry.ladder_description
   - id: verify
     type: verification.model_coverage
     params: {inlier_m: 0.03, min_coverage: "${min_coverage}"}
@@ -95,6 +97,8 @@ edges:
   - fine_downsample.out -> verify.scene
   - refine.pose -> verify.pose
   - hypotheses.found -> verify.hypothesis
+  - model.model -> describe.model
+  - refine.pose -> describe.pose
   # The feedback edges: pass 2's box and starting pose come from pass 1.
   - {from: refine.pose, to: roi.pose, feedback: true, initial: null}
   - {from: refine.pose, to: start.preferred, feedback: true, initial: null}
@@ -104,5 +108,6 @@ outputs:
   found: verify.found
   score: verify.score
   reason: verify.reason
+  ladder: describe.json
   rough_pose: hypotheses.pose
   model: model.model

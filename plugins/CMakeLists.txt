@@ -16,7 +16,8 @@ ladderflow_add_plugin(geometry SOURCES
   geometry/box_from_pose.cpp
   geometry/transform_cloud.cpp
   geometry/compose_poses.cpp
-  geometry/select_pose.cpp)
+  geometry/select_pose.cpp
+  geometry/ladder_description.cpp)
 
 ladderflow_add_plugin(io SOURCES
   io/cloud_file.cpp

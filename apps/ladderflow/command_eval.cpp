@@ -108,6 +108,9 @@ int command_eval(const Args& args) {
   int base_seed = 1;
   if (params.count("seed")) base_seed = std::atoi(params["seed"].c_str());
 
+  // Read once: every run uses the same graph and the same loaded plugins.
+  const GraphDef definition = parse_graph_file(graph_path);
+  PluginRegistry registry(PluginRegistry::default_search_dirs(line.all("plugin-path")));
   std::vector<SceneRun> runs;
   for (const auto& truth_path : truths) {
     nlohmann::json truth;
@@ -123,7 +126,8 @@ int command_eval(const Args& args) {
       auto run_params = params;
       run_params["scene"] = scan;
       run_params["seed"] = std::to_string(base_seed + r);
-      GraphSession session = load_graph(graph_path, run_params, line.all("plugin-path"));
+      GraphSession session;
+      session.graph = validate_graph(definition, registry, run_params);
       Executor executor(session.graph);
       RunOptions options;
       options.threads = threads;

@@ -23,7 +23,16 @@ nlohmann::json value_to_json(const Value& value) {
     case PortType::Scalar: return value.get<double>();
     case PortType::Integer: return value.get<std::int64_t>();
     case PortType::Boolean: return value.get<bool>();
-    case PortType::String: return value.get<std::string>();
+    case PortType::String: {
+      // A string holding a JSON object (geometry.ladder_description) goes
+      // in as that object.
+      const auto& text = value.get<std::string>();
+      if (!text.empty() && text.front() == '{') {
+        auto parsed = nlohmann::json::parse(text, nullptr, false);
+        if (!parsed.is_discarded()) return parsed;
+      }
+      return text;
+    }
     case PortType::Pose: return matrix_to_json(value.get<Pose>().matrix);
     case PortType::Box: {
       const auto& box = value.get<OrientedBox>();
@@ -73,6 +82,7 @@ nlohmann::json result_to_json(const ValidatedGraph& graph, const RunResult& resu
   nlohmann::json outputs = nlohmann::json::object();
   for (const auto& out : graph.outputs) outputs[out.name] = field(out.name.c_str(), 0);
   json["outputs"] = outputs;
+  if (outputs.contains("ladder")) json["ladder"] = outputs["ladder"];
   json["notes"] = notes;
   json["timing_ms"] = {{"total", result.total_ms}, {"per_node", per_node}};
   return json;
