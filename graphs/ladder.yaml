@@ -33,7 +33,7 @@ nodes:
     params: {leaf_m: 0.02}
   - id: planes
     type: filters.remove_planes
-    params: {distance_m: 0.02, min_area_m2: 1.5, max_kept_planes: 3, seed: "${seed}"}
+    params: {distance_m: 0.02, min_area_m2: 1.5, max_kept_planes: 3, noise_adaptive: true, seed: "${seed}"}
   - id: nonplanar
     type: filters.remove_large_clusters
     params: {tolerance_m: 0.05, max_thickness_m: 0.10, min_extent_m: 0.3}
@@ -79,6 +79,7 @@ edges:
   - search_volume.out -> downsample.in
   - downsample.out -> planes.in
   - planes.out -> nonplanar.in
+  - planes.noise_sigma_m -> nonplanar.noise_sigma
   - nonplanar.out -> patches.in
   - patches.out -> noise.in
   - noise.out -> hypotheses.candidates

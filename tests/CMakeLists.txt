@@ -19,6 +19,7 @@ add_executable(ladderflow_tests
   unit/test_geometry_plugins.cpp
   unit/test_filter_plugins.cpp
   unit/test_feature_plugins.cpp
+  unit/test_ladder_plugins.cpp
   simulation/test_simulation.cpp
   graphs/test_ladder_graphs.cpp)
 target_link_libraries(ladderflow_tests PRIVATE ladderflow_framework ladderflow_simulation ladderflow_evaluation
@@ -30,7 +31,7 @@ target_compile_definitions(ladderflow_tests PRIVATE
   LADDERFLOW_ABI_PLUGIN_DIR="${ABI_PLUGIN_DIR}")
 # The tests load plugins and run the CLI: build them first.
 add_dependencies(ladderflow_tests ladderflow ladderflow_abi_mismatch
-  ladderflow_testing ladderflow_io ladderflow_filters ladderflow_geometry ladderflow_features ladderflow_registration)
+  ladderflow_testing ladderflow_io ladderflow_filters ladderflow_geometry ladderflow_features ladderflow_registration ladderflow_verification)
 gtest_discover_tests(ladderflow_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 
 # A plugin built outside the tree against an install, dropped into

@@ -9,6 +9,8 @@
 //   - id: nonplanar
 //     type: filters.remove_large_clusters
 //     params: {tolerance_m: 0.05, max_thickness_m: 0.10, min_extent_m: 0.3}
+#include <cmath>
+
 #include "../common/cloud_ops.hpp"
 #include "../common/euclidean_clusters.hpp"
 #include "../common/point_shape.hpp"
@@ -22,6 +24,7 @@ class RemoveLargeClusters : public Node {
   static Contract contract() {
     Contract c("filters.remove_large_clusters", "Removes large non-planar Euclidean clusters (drums, crates).");
     c.input("in", PortType::Cloud, "the cloud");
+    c.optional_input("noise_sigma", PortType::Scalar, "measured range noise: widens max_thickness_m by 3.3 sigma (NaN: none)");
     c.output("out", PortType::Cloud, "the points of the clusters kept");
     c.output("removed", PortType::Integer, "clusters removed");
     c.real("tolerance_m", 0.05, "Euclidean cluster distance").range(0.001, 10).with_unit("m");
@@ -40,11 +43,14 @@ class RemoveLargeClusters : public Node {
 
   void process(ProcessContext& context) override {
     const auto& cloud = context.input<PointCloud>("in");
+    double max_thickness = max_thickness_;
+    if (context.has_input("noise_sigma") && std::isfinite(context.input<double>("noise_sigma")))
+      max_thickness += 3.3 * context.input<double>("noise_sigma");  // both 90th percentiles of the noise
     std::vector<int> kept;
     std::int64_t removed = 0;
     for (const auto& cluster : euclidean_clusters(cloud, tolerance_)) {
       const PointShape shape = point_shape(cloud.points, cluster);
-      const bool non_planar = robust_thickness(cloud.points, cluster, shape) > max_thickness_;
+      const bool non_planar = robust_thickness(cloud.points, cluster, shape) > max_thickness;
       const bool large = shape.extent[0] >= min_extent_;
       if (non_planar && large && cluster.size() >= 3) {
         ++removed;

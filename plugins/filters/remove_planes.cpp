@@ -36,6 +36,7 @@ class RemovePlanes : public Node {
     c.input("in", PortType::Cloud, "the cloud");
     c.output("out", PortType::Cloud, "the points not on a large plane");
     c.output("planes", PortType::Integer, "how many planes were removed");
+    c.output("noise_sigma_m", PortType::Scalar, "range noise measured on the largest plane (noise_adaptive), else NaN");
     c.output("floor_z_m", PortType::Scalar,
              "height (cloud frame z) of the lowest removed plane within 15 deg of horizontal: the floor; NaN if none");
     c.real("distance_m", 0.02, "RANSAC inlier distance to the plane").range(0.001, 1.0).with_unit("m");
@@ -47,6 +48,8 @@ class RemovePlanes : public Node {
     c.integer("max_planes", 12, "at most this many RANSAC fits").range(1, 1000);
     c.integer("max_kept_planes", 4, "stop after this many planes too small to remove (each costs a full RANSAC run)").range(0, 1000);
     c.integer("max_iterations", 500, "RANSAC iterations per fit").range(1, 1e7);
+    c.boolean("noise_adaptive", false,
+              "measure the range noise on the largest plane first and widen distance_m to 3 sigma when it is noisier");
     c.integer("seed", 1, "random seed (orders the points PCL samples from)").range(0, 4294967295.0);
     return c;
   }
@@ -62,6 +65,7 @@ class RemovePlanes : public Node {
     max_kept_ = p.integer("max_kept_planes");
     max_iterations_ = p.integer("max_iterations");
     seed_ = static_cast<std::uint64_t>(p.integer("seed"));
+    adaptive_ = p.boolean("noise_adaptive");
   }
 
   void process(ProcessContext& context) override {
@@ -71,6 +75,35 @@ class RemovePlanes : public Node {
     std::int64_t planes = 0;
     double floor_z = std::numeric_limits<double>::quiet_NaN();
     std::int64_t kept_planes = 0;
+    double sigma = std::numeric_limits<double>::quiet_NaN();
+    double distance = distance_;
+    if (adaptive_ && cloud.size() >= 3) {
+      // A wide first fit; the median distance of its inliers to the plane
+      // is 0.674 sigma for Gaussian noise.
+      pcl::SACSegmentation<pcl::PointXYZ> sac;
+      sac.setModelType(pcl::SACMODEL_PLANE);
+      sac.setMethodType(pcl::SAC_RANSAC);
+      sac.setDistanceThreshold(0.08);
+      sac.setMaxIterations(static_cast<int>(max_iterations_));
+      sac.setInputCloud(pcl_cloud);
+      const auto order = seeded_permutation(cloud.size(), seed_);
+      sac.setIndices(pcl::make_shared<pcl::Indices>(order.begin(), order.end()));
+      pcl::PointIndices inliers;
+      pcl::ModelCoefficients c;
+      sac.segment(inliers, c);
+      if (inliers.indices.size() >= 100) {
+        const Eigen::Vector4d plane(c.values[0], c.values[1], c.values[2], c.values[3]);
+        const double norm = plane.head<3>().norm();
+        std::vector<double> d;
+        for (int i : inliers.indices) d.push_back(std::abs(plane.head<3>().dot(cloud.points[i].cast<double>()) + plane[3]) / norm);
+        std::nth_element(d.begin(), d.begin() + static_cast<long>(d.size() / 2), d.end());
+        sigma = d[d.size() / 2] / 0.674;
+        distance = std::max(distance_, 3.0 * sigma);
+        char line[120];
+        std::snprintf(line, sizeof(line), "range noise %.1f mm: plane distance %.1f mm", 1000 * sigma, 1000 * distance);
+        context.note(line);
+      }
+    }
     for (std::int64_t fit = 0; fit < max_planes_; ++fit) {
       // Candidates: not removed, not on a small plane already seen.
       std::vector<int> remaining;
@@ -80,7 +113,7 @@ class RemovePlanes : public Node {
       pcl::SACSegmentation<pcl::PointXYZ> sac;
       sac.setModelType(pcl::SACMODEL_PLANE);
       sac.setMethodType(pcl::SAC_RANSAC);
-      sac.setDistanceThreshold(distance_);
+      sac.setDistanceThreshold(distance);
       sac.setMaxIterations(static_cast<int>(max_iterations_));
       sac.setInputCloud(pcl_cloud);
       sac.setIndices(pcl::make_shared<pcl::Indices>(remaining.begin(), remaining.end()));
@@ -114,6 +147,7 @@ class RemovePlanes : public Node {
     context.output("out", select(cloud, kept));
     context.output("planes", planes);
     context.output("floor_z_m", floor_z);
+    context.output("noise_sigma_m", sigma);
   }
 
  private:
@@ -151,6 +185,7 @@ class RemovePlanes : public Node {
   double distance_ = 0.02, min_area_ = 1.5, min_dense_area_ = 0.3, min_fill_ = 0.5, cell_ = 0.02;
   std::int64_t min_inliers_ = 200, max_planes_ = 12, max_kept_ = 4, max_iterations_ = 500;
   std::uint64_t seed_ = 1;
+  bool adaptive_ = false;
 };
 
 }  // namespace

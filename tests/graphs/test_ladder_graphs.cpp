@@ -53,3 +53,100 @@ TEST(LadderPaperGraph, FindsTheLadderOfPatternOne) {
   EXPECT_LT(std::hypot(d.error.position_xyz_m.x(), d.error.position_xyz_m.y()), 0.05);
   EXPECT_LT(d.error.rotation_deg, 5.0);
 }
+
+// The default graph: under 1 cm and 1 deg on both of the paper's patterns.
+TEST(LadderGraph, PatternOneUnderOneCentimetreAndOneDegree) {
+  const Detection d = detect("ladder.yaml", "pattern1.yaml", "ladder_p1");
+  EXPECT_TRUE(d.found);
+  EXPECT_LT(d.error.position_m, 0.01);
+  EXPECT_LT(d.error.rotation_deg, 1.0);
+}
+
+TEST(LadderGraph, PatternTwoUnderOneCentimetreAndOneDegree) {
+  const Detection d = detect("ladder.yaml", "pattern2.yaml", "ladder_p2");
+  EXPECT_TRUE(d.found);
+  EXPECT_LT(d.error.position_m, 0.01);
+  EXPECT_LT(d.error.rotation_deg, 1.0);
+}
+
+namespace {
+struct RunOutcome {
+  bool found = false;
+  Eigen::Matrix4d pose;
+  std::string reason;
+};
+
+RunOutcome run_ladder_graph(const std::string& scan_path, int threads) {
+  const auto graph = validate_graph(parse_graph_file(test::source_dir() + "/graphs/ladder.yaml"), test::registry(),
+                                    {{"scene", scan_path}});
+  Executor executor(graph);
+  RunOptions options;
+  options.threads = threads;
+  const RunResult result = executor.run(options);
+  return {result.output(graph, "found").get<bool>(), result.output(graph, "pose").get<Pose>().matrix,
+          result.output(graph, "reason").get<std::string>()};
+}
+}  // namespace
+
+TEST(LadderGraph, SaysFoundFalseForARoomWithoutALadder) {
+  const sim::Scene scene = sim::parse_scene(R"(name: empty
+seed: 3
+room: {x_m: [-2, 5], y_m: [-3, 3]}
+objects:
+  - {type: drum, center_m: [2.2, 0.8], radius_m: 0.3, height_m: 0.9}
+  - {type: box, center_m: [3, -1, 0.5], size_m: [0.5, 0.6, 1.0]}
+  - {type: pipe, from_m: [2, -2, 0.1], to_m: [2, -2, 2.5], radius_m: 0.05}
+  - {type: box, center_m: [3.5, 1.5, 1.0], size_m: [0.5, 0.05, 2.0]}
+)",
+                                            "empty.yaml");
+  const std::string dir = test::temporary_dir("graph_empty");
+  Params write;
+  write.set("path", dir + "/scan.pcd");
+  run_single_node(test::registry(), "io.write_cloud", write, {{"in", Value::of(sim::simulate_scan(scene).cloud)}});
+  const RunOutcome outcome = run_ladder_graph(dir + "/scan.pcd", 2);
+  EXPECT_FALSE(outcome.found) << outcome.reason;
+  EXPECT_FALSE(outcome.reason.empty());
+}
+
+TEST(LadderGraph, SamePoseBitForBitForEveryThreadCount) {
+  const std::string scan = test::source_dir() + "/data/scans/pattern1.pcd";
+  const RunOutcome one = run_ladder_graph(scan, 1), two = run_ladder_graph(scan, 2), four = run_ladder_graph(scan, 4);
+  EXPECT_EQ(one.pose, two.pose);
+  EXPECT_EQ(one.pose, four.pose);
+}
+
+// A user's ladder that differs from the bundled one: narrower, taller, a
+// closer pitch and square rungs.
+TEST(LadderGraph, WorksWithTheUsersOwnLadderModel) {
+  const std::string dir = test::temporary_dir("graph_user_model");
+  ASSERT_EQ(test::run_cli("ladder-model " + dir + "/mine.ply --inner-width-m 0.38 --height-m 3.6 --rung-pitch-m 0.25 "
+                          "--first-rung-m 0.25 --square-rungs")
+                .status,
+            0);
+  std::ofstream(dir + "/scene.yaml") << R"(name: mine
+seed: 2
+room: {x_m: [-2, 6], y_m: [-3, 3]}
+objects: [{type: drum, center_m: [2.5, 1.2], radius_m: 0.3, height_m: 0.9}]
+ladders:
+  - {position_m: [3.0, -0.4], yaw_deg: 110, lean_deg: 8,
+     model: {inner_width_m: 0.38, height_m: 3.6, rung_pitch_m: 0.25, first_rung_m: 0.25, square_rungs: true}}
+)";
+  const sim::Scene scene = sim::load_scene(dir + "/scene.yaml");
+  const sim::Scan scan = sim::simulate_scan(scene);
+  Params write;
+  write.set("path", dir + "/scan.pcd");
+  run_single_node(test::registry(), "io.write_cloud", write, {{"in", Value::of(scan.cloud)}});
+  const auto graph = validate_graph(parse_graph_file(test::source_dir() + "/graphs/ladder.yaml"), test::registry(),
+                                    {{"scene", dir + "/scan.pcd"}, {"model", dir + "/mine.ply"}});
+  Executor executor(graph);
+  const RunResult result = executor.run();
+  EXPECT_TRUE(result.output(graph, "found").get<bool>()) << result.output(graph, "reason").get<std::string>();
+  const auto e = eval::pose_error(result.output(graph, "pose").get<Pose>().matrix, scan.T_sensor_model[0],
+                                  result.output(graph, "model").get<Model>().symmetries);
+  EXPECT_LT(e.position_m, 0.02);
+  EXPECT_LT(e.rotation_deg, 2.0);
+  const auto ladder = nlohmann::json::parse(result.output(graph, "ladder").get<std::string>());
+  EXPECT_NEAR(ladder["rung_pitch_m"].get<double>(), 0.25, 0.005);
+  EXPECT_NEAR(ladder["clear_width_m"].get<double>(), 0.38, 0.01);
+  EXPECT_NEAR(ladder["lean_deg"].get<double>(), 8.0, 1.0);
+}

@@ -1,0 +1,178 @@
+// The nodes of graphs/ladder.yaml and the FPFH baseline on inputs whose
+// answers are known.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "../support/test_support.hpp"
+#include "ladderflow/single_node.hpp"
+
+using namespace ladderflow;
+
+namespace {
+
+std::map<std::string, Value> run(const std::string& type, const Params& params, std::map<std::string, Value> inputs) {
+  return run_single_node(test::registry(), type, params, std::move(inputs));
+}
+
+Model ladder_model(std::int64_t points = 6000) {
+  Params params;
+  params.set("path", test::source_dir() + "/data/models/ladder.stl");
+  params.set("points", points);
+  return run("io.read_model", params, {}).at("model").get<Model>();
+}
+
+// The posed model's points that face the sensor, as a clean "scan".
+PointCloud visible_scan(const Model& model, const Eigen::Matrix4d& T) {
+  PointCloud scan;
+  for (std::size_t i = 0; i < model.cloud.size(); ++i) {
+    const Eigen::Vector3d p = (T * model.cloud.points[i].cast<double>().homogeneous()).head<3>();
+    const Eigen::Vector3d n = T.topLeftCorner<3, 3>() * model.cloud.normals[i].cast<double>();
+    if (n.dot(-p) > 0) scan.points.push_back(p.cast<float>());
+  }
+  return scan;
+}
+
+Eigen::Matrix4d facing_pose(double x, double y, double yaw_deg, double floor_z) {
+  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+  T.topLeftCorner<3, 3>() = Eigen::AngleAxisd(yaw_deg * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T.topRightCorner<3, 1>() = Eigen::Vector3d(x, y, floor_z);
+  return T;
+}
+
+}  // namespace
+
+TEST(LadderAxis, StandsTheHypothesisOnTheFloorFacingTheSensor) {
+  const Model model = ladder_model();
+  const Eigen::Matrix4d truth = facing_pose(2.5, 0.3, 80, -1.2);
+  Params params;
+  const auto out = run("registration.ladder_axis", params,
+                       {{"candidates", Value::of(visible_scan(model, truth))}, {"model", Value::of(model)}, {"floor_z", Value::of(-1.2)}});
+  ASSERT_TRUE(out.at("found").get<bool>());
+  const Eigen::Matrix4d pose = out.at("pose").get<Pose>().matrix;
+  EXPECT_NEAR(pose(2, 3), -1.2, 1e-9);                                          // on the floor
+  EXPECT_LT((pose.topRightCorner<3, 1>() - truth.topRightCorner<3, 1>()).norm(), 0.05);
+  const Eigen::Vector3d y_axis = pose.block<3, 1>(0, 1), to_sensor = -pose.topRightCorner<3, 1>().normalized();
+  EXPECT_GT(y_axis.dot(to_sensor), 0.5);  // y toward the sensor (a rough hypothesis: ICP refines it)
+  EXPECT_GT(y_axis.dot(truth.block<3, 1>(0, 1)), std::cos(15 * M_PI / 180));
+  EXPECT_GT(pose(2, 2), 0.999);                                                 // upright
+}
+
+TEST(LadderAxis, RejectsClustersOfTheWrongWidth) {
+  const Model model = ladder_model();
+  PointCloud pole;  // a 3 m post, 10 cm wide: tall and flat, but no ladder
+  for (double z = -1.2; z < 1.8; z += 0.01)
+    for (double y = -0.05; y <= 0.05; y += 0.01) pole.points.emplace_back(2.0, y, z);
+  Params params;
+  const auto out = run("registration.ladder_axis", params, {{"candidates", Value::of(pole)}, {"model", Value::of(model)}});
+  EXPECT_FALSE(out.at("found").get<bool>());
+}
+
+TEST(IcpCloud, RefinesAnOffsetStartAndSnapsToTheFloor) {
+  const Model model = ladder_model(8000);
+  const Eigen::Matrix4d truth = facing_pose(2.0, -0.2, 100, -1.1);
+  Params normals_params;
+  const PointCloud scene = run("features.normals", normals_params, {{"in", Value::of(visible_scan(model, truth))}}).at("out").get<PointCloud>();
+  Eigen::Matrix4d start = truth;
+  start.topLeftCorner<3, 3>() = Eigen::AngleAxisd(3 * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix() * start.topLeftCorner<3, 3>();
+  start(0, 3) += 0.04;
+  start(1, 3) -= 0.03;
+  Params params;
+  const auto out = run("registration.icp_cloud", params,
+                       {{"model", Value::cloud_with_normals(model.cloud)}, {"scene", Value::cloud_with_normals(scene)},
+                        {"initial", Value::of(Pose{start})}, {"floor_z", Value::of(-1.1)}});
+  const Eigen::Matrix4d pose = out.at("pose").get<Pose>().matrix;
+  EXPECT_LT((pose.topRightCorner<3, 1>() - truth.topRightCorner<3, 1>()).norm(), 0.005);
+  const Eigen::AngleAxisd relative(Eigen::Matrix3d(truth.topLeftCorner<3, 3>().transpose() * pose.topLeftCorner<3, 3>()));
+  EXPECT_LT(relative.angle() * 180 / M_PI, 0.3);
+  EXPECT_NEAR(pose(2, 3), -1.1, 1e-9);
+}
+
+TEST(ModelCoverage, AcceptsALadderAndRejectsAWall) {
+  const Model model = ladder_model();
+  const Eigen::Matrix4d pose = facing_pose(2.0, 0.0, 90, -1.2);
+  Params params;
+  auto out = run("verification.model_coverage", params,
+                 {{"model", Value::cloud_with_normals(model.cloud)}, {"scene", Value::of(visible_scan(model, pose))}, {"pose", Value::of(Pose{pose})}});
+  EXPECT_TRUE(out.at("found").get<bool>()) << out.at("reason").get<std::string>();
+  EXPECT_GT(out.at("score").get<double>(), 0.9);
+  PointCloud wall;  // a wall where the ladder's face would be confirms every model point, and fills every hole
+  for (double y = -1; y <= 1; y += 0.01)
+    for (double z = -1.2; z < 2.0; z += 0.01) wall.points.emplace_back(1.975, y, z);
+  out = run("verification.model_coverage", params,
+            {{"model", Value::cloud_with_normals(model.cloud)}, {"scene", Value::of(wall)}, {"pose", Value::of(Pose{pose})}});
+  EXPECT_FALSE(out.at("found").get<bool>());
+  EXPECT_NE(out.at("reason").get<std::string>().find("hole samples filled"), std::string::npos) << out.at("reason").get<std::string>();
+  out = run("verification.model_coverage", params,
+            {{"model", Value::cloud_with_normals(model.cloud)}, {"scene", Value::of(PointCloud{})}, {"pose", Value::of(Pose{pose})},
+             {"hypothesis", Value::of(false)}});
+  EXPECT_FALSE(out.at("found").get<bool>());
+  EXPECT_EQ(out.at("reason").get<std::string>(), "no ladder-shaped cluster in the scan");
+}
+
+TEST(SelectPose, PrefersThePreferredWhenGiven) {
+  Pose a, b;
+  a.matrix(0, 3) = 1;
+  b.matrix(0, 3) = 2;
+  Params params;
+  EXPECT_EQ(run("geometry.select_pose", params, {{"fallback", Value::of(b)}}).at("pose").get<Pose>().matrix(0, 3), 2);
+  EXPECT_EQ(run("geometry.select_pose", params, {{"fallback", Value::of(b)}, {"preferred", Value::of(a)}}).at("pose").get<Pose>().matrix(0, 3), 1);
+}
+
+TEST(LadderDescription, RungsPitchWidthAndLeanOfTheDefaultLadder) {
+  const Model model = ladder_model(20000);
+  Eigen::Matrix4d pose = facing_pose(2.0, 0.0, 90, -1.2);
+  pose.topLeftCorner<3, 3>() = pose.topLeftCorner<3, 3>() * Eigen::AngleAxisd(10 * M_PI / 180, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  Params params;
+  const auto out = run("geometry.ladder_description", params, {{"model", Value::of(model)}, {"pose", Value::of(Pose{pose})}});
+  const auto json = nlohmann::json::parse(out.at("json").get<std::string>());
+  EXPECT_NEAR(json["rung_pitch_m"].get<double>(), 0.30, 0.005);
+  EXPECT_EQ(json["rungs_m"].size(), 9u);  // 0.3 m to 2.7 m
+  EXPECT_NEAR(json["clear_width_m"].get<double>(), 0.45, 0.01);
+  EXPECT_NEAR(json["width_between_rail_centres_m"].get<double>(), 0.475, 0.01);
+  EXPECT_NEAR(json["lean_deg"].get<double>(), 10.0, 1e-6);
+  EXPECT_NEAR(json["foot_point_m"][2].get<double>(), -1.2, 1e-3);
+}
+
+TEST(FpfhRansac, AlignsAShapeToAMovedCopy) {
+  // An asymmetric object: three boxes' surfaces of different sizes.
+  PointCloud shape;
+  auto add_box = [&](Eigen::Vector3f c, Eigen::Vector3f s) {
+    for (float a = -0.5f; a <= 0.5f; a += 0.05f)
+      for (float b = -0.5f; b <= 0.5f; b += 0.05f)
+        for (int axis = 0; axis < 3; ++axis)
+          for (float side : {-0.5f, 0.5f}) {
+            Eigen::Vector3f p;
+            p[axis] = side;
+            p[(axis + 1) % 3] = a;
+            p[(axis + 2) % 3] = b;
+            shape.points.push_back(c + p.cwiseProduct(s));
+          }
+  };
+  add_box({0, 0, 0}, {0.6f, 0.4f, 0.3f});
+  add_box({0.5f, 0.3f, 0.1f}, {0.3f, 0.2f, 0.5f});
+  add_box({-0.3f, 0.4f, 0.2f}, {0.2f, 0.3f, 0.2f});
+  Params voxel;
+  voxel.set("leaf_m", 0.04);
+  shape = run("filters.voxel_grid", voxel, {{"in", Value::of(shape)}}).at("out").get<PointCloud>();
+  Eigen::Matrix4d truth = Eigen::Matrix4d::Identity();
+  truth.topLeftCorner<3, 3>() = Eigen::AngleAxisd(0.8, Eigen::Vector3d(0.2, 0.3, 1).normalized()).toRotationMatrix();
+  truth.topRightCorner<3, 1>() = Eigen::Vector3d(2, 0.5, -0.3);
+  PointCloud moved;
+  for (const auto& p : shape.points) moved.points.push_back((truth * p.cast<double>().homogeneous()).head<3>().cast<float>());
+  Params normals;
+  normals.set("radius_m", 0.1);
+  normals.set("viewpoint_m", std::vector<double>{10, 10, 10});
+  const Value source = run("features.normals", normals, {{"in", Value::of(shape)}}).at("out");
+  const Value target = run("features.normals", normals, {{"in", Value::of(moved)}}).at("out");
+  Params params;
+  params.set("feature_radius_m", 0.2);
+  params.set("max_correspondence_m", 0.03);
+  params.set("max_iterations", std::int64_t{1500});
+  const auto out = run("registration.fpfh_ransac", params, {{"source", source}, {"target", target}});
+  ASSERT_TRUE(out.at("converged").get<bool>());
+  const Eigen::Matrix4d pose = out.at("pose").get<Pose>().matrix;
+  EXPECT_LT((pose.topRightCorner<3, 1>() - truth.topRightCorner<3, 1>()).norm(), 0.05);
+  // Same seed, same answer.
+  EXPECT_EQ(run("registration.fpfh_ransac", params, {{"source", source}, {"target", target}}).at("pose").get<Pose>().matrix, pose);
+}
