@@ -85,6 +85,7 @@ edges:
   - noise.out -> hypotheses.candidates
   - model.model -> hypotheses.model
   - planes.floor_z_m -> hypotheses.floor_z
+  - planes.kept_planes -> hypotheses.planar
   - scan.out -> fine_crop.in
   - roi.box -> fine_crop.box
   - fine_crop.out -> fine_downsample.in

@@ -36,6 +36,8 @@ class RemovePlanes : public Node {
     c.input("in", PortType::Cloud, "the cloud");
     c.output("out", PortType::Cloud, "the points not on a large plane");
     c.output("planes", PortType::Integer, "how many planes were removed");
+    c.output("kept_planes", PortType::Cloud,
+             "the inliers of the planes found but too small to remove: flat objects, a ladder's face among them");
     c.output("noise_sigma_m", PortType::Scalar, "range noise measured on the largest plane (noise_adaptive), else NaN");
     c.output("floor_z_m", PortType::Scalar,
              "height (cloud frame z) of the lowest removed plane within 15 deg of horizontal: the floor; NaN if none");
@@ -145,6 +147,10 @@ class RemovePlanes : public Node {
     for (std::size_t i = 0; i < cloud.size(); ++i)
       if (!removed[i]) kept.push_back(static_cast<int>(i));
     context.output("out", select(cloud, kept));
+    std::vector<int> on_kept_planes;
+    for (std::size_t i = 0; i < cloud.size(); ++i)
+      if (set_aside[i] && !removed[i]) on_kept_planes.push_back(static_cast<int>(i));
+    context.output("kept_planes", select(cloud, on_kept_planes));
     context.output("planes", planes);
     context.output("floor_z_m", floor_z);
     context.output("noise_sigma_m", sigma);

@@ -34,6 +34,9 @@ class LadderAxis : public Node {
     c.input("candidates", PortType::Cloud, "candidate points (planes, drums and noise removed)");
     c.input("model", PortType::Model, "the ladder model (its width, depth and height are read from its points)");
     c.optional_input("floor_z", PortType::Scalar, "floor height in the sensor frame (NaN: unknown)");
+    c.optional_input("planar", PortType::Cloud,
+                     "more candidates, clustered on their own: the points of the planes plane removal kept "
+                     "(a ladder whose cluster touches clutter is still alone on its plane)");
     c.output("pose", PortType::Pose, "T_sensor_model of the best hypothesis (identity if none)");
     c.output("score", PortType::Scalar, "its shape score, 0 to 1");
     c.output("found", PortType::Boolean, "whether any cluster fits");
@@ -67,7 +70,14 @@ class LadderAxis : public Node {
     Pose best_pose;
     double best_score = 0;
     std::int64_t fits = 0;
-    for (const auto& cluster : euclidean_clusters(cloud, tolerance_, static_cast<int>(min_points_))) {
+    std::vector<std::pair<const PointCloud*, std::vector<int>>> clusters;
+    for (auto& c : euclidean_clusters(cloud, tolerance_, static_cast<int>(min_points_))) clusters.emplace_back(&cloud, std::move(c));
+    if (context.has_input("planar")) {
+      const auto& planar = context.input<PointCloud>("planar");
+      for (auto& c : euclidean_clusters(planar, tolerance_, static_cast<int>(min_points_))) clusters.emplace_back(&planar, std::move(c));
+    }
+    for (const auto& [source, cluster] : clusters) {
+      const PointCloud& cloud = *source;
       const PointShape shape = point_shape(cloud.points, cluster);
       Eigen::Vector3d up = shape.axes.col(0);
       if (up.z() < 0) up = -up;
