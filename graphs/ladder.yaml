@@ -33,7 +33,7 @@ nodes:
     params: {leaf_m: 0.02}
   - id: planes
     type: filters.remove_planes
-    params: {distance_m: 0.02, min_area_m2: 1.5, max_kept_planes: 3, noise_adaptive: true, seed: "${seed}"}
+    params: {distance_m: 0.02, min_area_m2: 1.5, max_kept_planes: 3, max_fit_points: 12000, noise_adaptive: true, seed: "${seed}"}
   - id: nonplanar
     type: filters.remove_large_clusters
     params: {tolerance_m: 0.05, max_thickness_m: 0.10, min_extent_m: 0.3}

@@ -216,24 +216,26 @@ int command_eval(const Args& args) {
   std::printf("\n");
 
   if (line.flag("paper-table")) {
-    std::printf("\nPaper layout (Tables 1-3), means over %d repeat(s); sensor x is the optical axis:\n", repeats);
-    std::printf("%-16s %-24s %-26s %-18s %-18s %s\n", "pattern", "error lateral (paper x) m", "error along axis (paper y) m",
-                "position error m", "direction error deg", "found");
+    std::printf("\nPaper layout (Tables 1-3), means over %d repeat(s); sensor x is the optical axis. The paper's\n"
+                "\"position error\" is horizontal (from x and y only); ours is 3D, height included:\n", repeats);
+    std::printf("%-16s %-24s %-26s %-22s %-18s %-18s %s\n", "pattern", "error lateral (paper x) m",
+                "error along axis (paper y) m", "horizontal error m", "position error m", "direction error deg", "found");
     std::map<std::string, std::vector<const SceneRun*>> by_scene;
     for (const auto& run : runs) by_scene[run.name].push_back(&run);
     for (const auto& entry : by_scene) {
-      std::vector<double> lat, along, p, d;
+      std::vector<double> lat, along, horizontal, p, d;
       std::size_t found = 0;
       for (const SceneRun* run : entry.second) {
         found += run->found;
         if (!run->has_error) continue;
         lat.push_back(std::abs(run->error.position_xyz_m.y()));
         along.push_back(std::abs(run->error.position_xyz_m.x()));
+        horizontal.push_back(std::hypot(run->error.position_xyz_m.x(), run->error.position_xyz_m.y()));
         p.push_back(run->error.position_m);
         d.push_back(run->error.rotation_deg);
       }
-      std::printf("%-16s %-24.5f %-26.5f %-18.5f %-18.3f %zu/%zu\n", entry.first.c_str(), mean(lat), mean(along), mean(p),
-                  mean(d), found, entry.second.size());
+      std::printf("%-16s %-24.5f %-26.5f %-22.5f %-18.5f %-18.3f %zu/%zu\n", entry.first.c_str(), mean(lat), mean(along),
+                  mean(horizontal), mean(p), mean(d), found, entry.second.size());
     }
   }
 

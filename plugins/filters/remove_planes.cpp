@@ -17,6 +17,7 @@
 #include <pcl/segmentation/sac_segmentation.h>
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <limits>
 #include <set>
@@ -50,6 +51,10 @@ class RemovePlanes : public Node {
     c.integer("max_planes", 12, "at most this many RANSAC fits").range(1, 1000);
     c.integer("max_kept_planes", 4, "stop after this many planes too small to remove (each costs a full RANSAC run)").range(0, 1000);
     c.integer("max_iterations", 500, "RANSAC iterations per fit").range(1, 1e7);
+    c.integer("max_fit_points", 0,
+              "RANSAC looks at most this many of the remaining points (seeded sample; 0: all); inliers are then "
+              "taken from all of them. Cuts the cost of large clouds without missing planes that large")
+        .range(0, 1e9);
     c.boolean("noise_adaptive", false,
               "measure the range noise on the largest plane first and widen distance_m to 3 sigma when it is noisier");
     c.integer("seed", 1, "random seed (orders the points PCL samples from)").range(0, 4294967295.0);
@@ -68,6 +73,7 @@ class RemovePlanes : public Node {
     max_iterations_ = p.integer("max_iterations");
     seed_ = static_cast<std::uint64_t>(p.integer("seed"));
     adaptive_ = p.boolean("noise_adaptive");
+    max_fit_points_ = static_cast<std::size_t>(p.integer("max_fit_points"));
   }
 
   void process(ProcessContext& context) override {
@@ -89,7 +95,8 @@ class RemovePlanes : public Node {
       sac.setMaxIterations(static_cast<int>(max_iterations_));
       sac.setInputCloud(pcl_cloud);
       const auto order = seeded_permutation(cloud.size(), seed_);
-      sac.setIndices(pcl::make_shared<pcl::Indices>(order.begin(), order.end()));
+      const std::size_t n = max_fit_points_ ? std::min(max_fit_points_, order.size()) : order.size();
+      sac.setIndices(pcl::make_shared<pcl::Indices>(order.begin(), order.begin() + static_cast<long>(n)));
       pcl::PointIndices inliers;
       pcl::ModelCoefficients c;
       sac.segment(inliers, c);
@@ -118,11 +125,25 @@ class RemovePlanes : public Node {
       sac.setDistanceThreshold(distance);
       sac.setMaxIterations(static_cast<int>(max_iterations_));
       sac.setInputCloud(pcl_cloud);
-      sac.setIndices(pcl::make_shared<pcl::Indices>(remaining.begin(), remaining.end()));
+      // The remaining points are in seeded random order: a prefix is a
+      // seeded random sample.
+      const std::size_t fit_count =
+          max_fit_points_ ? std::min(max_fit_points_, remaining.size()) : remaining.size();
+      sac.setIndices(pcl::make_shared<pcl::Indices>(remaining.begin(), remaining.begin() + static_cast<long>(fit_count)));
       pcl::PointIndices inliers;
       pcl::ModelCoefficients coefficients;
       sac.segment(inliers, coefficients);
-      if (static_cast<std::int64_t>(inliers.indices.size()) < min_inliers_) break;
+      const double scale = static_cast<double>(remaining.size()) / static_cast<double>(fit_count);
+      if (static_cast<double>(inliers.indices.size()) * scale < static_cast<double>(min_inliers_) || coefficients.values.size() < 4) break;
+      if (fit_count < remaining.size()) {
+        // The plane from the sample; its inliers among all remaining points.
+        const Eigen::Vector4d plane(coefficients.values[0], coefficients.values[1], coefficients.values[2], coefficients.values[3]);
+        const double norm = plane.head<3>().norm();
+        inliers.indices.clear();
+        for (int i : remaining)
+          if (std::abs(plane.head<3>().dot(cloud.points[i].cast<double>()) + plane[3]) <= distance * norm) inliers.indices.push_back(i);
+        std::sort(inliers.indices.begin(), inliers.indices.end());
+      }
       const Eigen::Vector3d normal(coefficients.values[0], coefficients.values[1], coefficients.values[2]);
       const Coverage coverage = covered_area(cloud, inliers.indices, normal.normalized());
       const bool large = coverage.area >= min_area_ ||
@@ -192,6 +213,7 @@ class RemovePlanes : public Node {
   std::int64_t min_inliers_ = 200, max_planes_ = 12, max_kept_ = 4, max_iterations_ = 500;
   std::uint64_t seed_ = 1;
   bool adaptive_ = false;
+  std::size_t max_fit_points_ = 0;
 };
 
 }  // namespace
