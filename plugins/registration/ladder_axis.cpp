@@ -8,8 +8,9 @@
 // the robot sees), x across; the origin where the rail axis meets the
 // floor (`floor_z`, from filters.remove_planes), which settles the
 // one-rung-pitch sliding ambiguity that key-point matching leaves open.
-// The best-scoring hypothesis is refined by registration.icp_cloud and
-// judged by verification.model_coverage.
+// Each hypothesis is scored by its shape and by the share of the model's
+// visible side that candidate points confirm; the best is refined by
+// registration.icp_cloud and judged by verification.model_coverage.
 //
 //   - id: hypotheses
 //     type: registration.ladder_axis
@@ -19,8 +20,11 @@
 #include <cmath>
 #include <limits>
 
+#include <pcl/kdtree/kdtree_flann.h>
+
 #include "../common/euclidean_clusters.hpp"
 #include "../common/point_shape.hpp"
+#include "../common/visible_model.hpp"
 #include "ladderflow/plugin.hpp"
 
 namespace ladderflow {
@@ -38,7 +42,7 @@ class LadderAxis : public Node {
                      "more candidates, clustered on their own: the points of the planes plane removal kept "
                      "(a ladder whose cluster touches clutter is still alone on its plane)");
     c.output("pose", PortType::Pose, "T_sensor_model of the best hypothesis (identity if none)");
-    c.output("score", PortType::Scalar, "its shape score, 0 to 1");
+    c.output("score", PortType::Scalar, "its score: shape, times the share of the visible model the candidates confirm");
     c.output("found", PortType::Boolean, "whether any cluster fits");
     c.output("hypotheses", PortType::Integer, "clusters that fit");
     c.real("tolerance_m", 0.06, "Euclidean cluster distance").range(0.001, 10).with_unit("m");
@@ -66,6 +70,27 @@ class LadderAxis : public Node {
     Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
     for (const auto& p : model.cloud.points) lo = lo.cwiseMin(p.cast<double>()), hi = hi.cwiseMax(p.cast<double>());
     const double model_width = hi.x() - lo.x(), model_depth = hi.y() - lo.y(), model_height = hi.z();
+
+    // Every candidate point, for confirming the posed model.
+    PointCloud evidence = cloud;
+    if (context.has_input("planar")) {
+      const auto& planar = context.input<PointCloud>("planar");
+      evidence.points.insert(evidence.points.end(), planar.points.begin(), planar.points.end());
+    }
+    pcl::KdTreeFLANN<pcl::PointXYZ> tree;
+    if (evidence.size()) tree.setInputCloud(pcl_bridge::to_pcl(evidence));
+    const auto confirmed_share = [&](const Eigen::Matrix4d& T) {
+      const PosedPoints visible = visible_model_points(model.cloud, T);
+      if (visible.points.empty() || evidence.size() == 0) return 0.0;
+      pcl::Indices index(1);
+      std::vector<float> squared(1);
+      std::size_t hits = 0;
+      for (const auto& p : visible.points) {
+        const double r = std::max(0.04, 0.8 * p.norm() * 0.6 * M_PI / 180.0);
+        hits += tree.nearestKSearch(pcl::PointXYZ(p.x(), p.y(), p.z()), 1, index, squared) > 0 && squared[0] <= r * r;
+      }
+      return static_cast<double>(hits) / static_cast<double>(visible.points.size());
+    };
 
     Pose best_pose;
     double best_score = 0;
@@ -118,16 +143,18 @@ class LadderAxis : public Node {
       ++fits;
       // Flatter, closer in width, taller (up to the model) and nearer the
       // floor is more ladder-like.
-      const double score = std::exp(-std::abs(width - model_width) / (0.1 * model_width)) *
-                           std::min(1.0, height / model_height) * std::exp(-std::max(0.0, foot_gap) / 0.2) *
-                           std::min(1.0, 0.05 / std::max(1e-3, robust_thickness(cloud.points, cluster, shape)));
+      Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+      T.block<3, 1>(0, 0) = x;
+      T.block<3, 1>(0, 1) = y;
+      T.block<3, 1>(0, 2) = up;
+      T.block<3, 1>(0, 3) = origin;
+      const double shape_score = std::exp(-std::abs(width - model_width) / (0.1 * model_width)) *
+                                 std::min(1.0, height / model_height) * std::exp(-std::max(0.0, foot_gap) / 0.2) *
+                                 std::min(1.0, 0.05 / std::max(1e-3, robust_thickness(cloud.points, cluster, shape)));
+      const double score = shape_score * (0.1 + confirmed_share(T));
       if (score > best_score) {
         best_score = score;
-        best_pose.matrix.setIdentity();
-        best_pose.matrix.block<3, 1>(0, 0) = x;
-        best_pose.matrix.block<3, 1>(0, 1) = y;
-        best_pose.matrix.block<3, 1>(0, 2) = up;
-        best_pose.matrix.block<3, 1>(0, 3) = origin;
+        best_pose.matrix = T;
       }
     }
     context.note(std::to_string(fits) + " cluster(s) fit a ladder");

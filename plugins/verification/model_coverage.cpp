@@ -11,6 +11,8 @@
 //     params: {inlier_m: 0.03, min_coverage: 0.5}
 #include <pcl/kdtree/kdtree_flann.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "../common/pcl_conversions.hpp"
@@ -32,6 +34,10 @@ class ModelCoverage : public Node {
     c.output("score", PortType::Scalar, "coverage, 0 to 1");
     c.output("reason", PortType::String, "why the ladder was or was not accepted");
     c.real("inlier_m", 0.03, "a model point is confirmed by a scene point this close").range(1e-4, 1).with_unit("m");
+    c.real("angular_step_deg", 0.6,
+           "the sensor's coarsest angular step: far away its samples are sparser than inlier_m, so a model point "
+           "is confirmed within 0.8 x range x this angle when that is larger")
+        .range(0, 10).with_unit("deg");
     c.real("min_coverage", 0.5, "share of visible model points that must be confirmed").range(0, 1);
     c.integer("min_visible", 150, "fewer visible model points is too little to judge").range(1, 1e9);
     c.real("hole_grid_m", 0.03, "spacing of the samples of the model's holes").range(0.001, 1).with_unit("m");
@@ -42,6 +48,7 @@ class ModelCoverage : public Node {
 
   void configure(const Params& p) override {
     inlier_ = p.real("inlier_m");
+    angular_step_ = p.real("angular_step_deg") * M_PI / 180.0;
     min_coverage_ = p.real("min_coverage");
     min_visible_ = static_cast<std::size_t>(p.integer("min_visible"));
     max_range_ = p.real("max_range_m");
@@ -73,24 +80,29 @@ class ModelCoverage : public Node {
     std::size_t confirmed = 0;
     pcl::Indices index(1);
     std::vector<float> squared(1);
+    const auto inlier_at = [&](const Eigen::Vector3d& p) { return std::max(inlier_, 0.8 * p.norm() * angular_step_); };
+    double widest = inlier_;
     for (const auto& p : expected) {
-      if (tree.nearestKSearch(pcl::PointXYZ(p.x(), p.y(), p.z()), 1, index, squared) > 0 && squared[0] <= inlier_ * inlier_)
+      const double r = inlier_at(p.cast<double>());
+      widest = std::max(widest, r);
+      if (tree.nearestKSearch(pcl::PointXYZ(p.x(), p.y(), p.z()), 1, index, squared) > 0 && squared[0] <= r * r)
         ++confirmed;
     }
     const double coverage = static_cast<double>(confirmed) / static_cast<double>(expected.size());
     // The holes: scene points there mean a surface where the model is open.
     std::size_t holes = 0, filled = 0;
-    for (const auto& h : hole_samples(model)) {
+    for (const auto& h : hole_samples(model, widest)) {
       const Eigen::Vector3d p = (pose * h.cast<double>().homogeneous()).head<3>();
       if (p.norm() > max_range_) continue;
       ++holes;
-      if (tree.nearestKSearch(pcl::PointXYZ(p.x(), p.y(), p.z()), 1, index, squared) > 0 && squared[0] <= inlier_ * inlier_)
+      const double r = inlier_at(p);
+      if (tree.nearestKSearch(pcl::PointXYZ(p.x(), p.y(), p.z()), 1, index, squared) > 0 && squared[0] <= r * r)
         ++filled;
     }
     const double occupancy = holes ? static_cast<double>(filled) / static_cast<double>(holes) : 0.0;
     char text[260];
     std::snprintf(text, sizeof(text),
-                  "%.0f%% of %zu visible model points confirmed within %.0f mm (need %.0f%%); "
+                  "%.0f%% of %zu visible model points confirmed within %.0f mm or more with range (need %.0f%%); "
                   "%.0f%% of %zu hole samples filled (allow %.0f%%)",
                   100 * coverage, expected.size(), 1000 * inlier_, 100 * min_coverage_, 100 * occupancy, holes,
                   100 * max_hole_occupancy_);
@@ -100,8 +112,9 @@ class ModelCoverage : public Node {
 
  private:
   // Grid points on the model's plane y = 0, inside its x-z extent, farther
-  // than two grid steps from every model point.
-  std::vector<Eigen::Vector3f> hole_samples(const PointCloud& model) const {
+  // than two grid steps (and than the widest inlier distance, plus a
+  // centimetre) from every model point.
+  std::vector<Eigen::Vector3f> hole_samples(const PointCloud& model, double inlier) const {
     std::vector<Eigen::Vector3f> samples;
     if (model.size() == 0) return samples;
     Eigen::Vector3f lo = model.points[0], hi = model.points[0];
@@ -110,7 +123,8 @@ class ModelCoverage : public Node {
     tree.setInputCloud(pcl_bridge::to_pcl(model));
     pcl::Indices index(1);
     std::vector<float> squared(1);
-    const float step = static_cast<float>(hole_grid_), clearance = 2 * step;
+    const float step = static_cast<float>(hole_grid_);
+    const float clearance = std::max(2 * step, static_cast<float>(inlier + 0.01));
     for (float x = lo.x() + step; x < hi.x() - step; x += step)
       for (float z = lo.z() + step; z < hi.z() - step; z += step)
         if (tree.nearestKSearch(pcl::PointXYZ(x, 0.f, z), 1, index, squared) > 0 && squared[0] > clearance * clearance)
@@ -118,7 +132,8 @@ class ModelCoverage : public Node {
     return samples;
   }
 
-  double inlier_ = 0.03, min_coverage_ = 0.5, max_range_ = 30, hole_grid_ = 0.03, max_hole_occupancy_ = 0.25;
+  double inlier_ = 0.03, angular_step_ = 0.6 * M_PI / 180, min_coverage_ = 0.5, max_range_ = 30, hole_grid_ = 0.03,
+         max_hole_occupancy_ = 0.25;
   std::size_t min_visible_ = 150;
 };
 
