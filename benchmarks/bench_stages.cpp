@@ -38,7 +38,8 @@ struct Inputs {
                                                           {"size_m", std::vector<double>{8, 12, 7}}}),
                               {{"in", scan}}, "out");
     downsampled = run("filters.voxel_grid", params({{"leaf_m", 0.02}}), {{"in", cropped}}, "out");
-    auto planes = run_single_node(registry(), "filters.remove_planes", params({{"max_kept_planes", std::int64_t{3}}}),
+    auto planes = run_single_node(registry(), "filters.remove_planes",
+                                  params({{"max_kept_planes", std::int64_t{3}}, {"max_fit_points", std::int64_t{12000}}}),
                                   {{"in", downsampled}});
     floor_z = planes.at("floor_z_m");
     Value v = run("filters.remove_large_clusters", Params(), {{"in", planes.at("out")}}, "out");
@@ -62,14 +63,17 @@ Inputs& inputs() {
 }
 
 void BM_VoxelGrid(benchmark::State& state) {
+  inputs();  // built outside the timed loop
   for (auto _ : state) benchmark::DoNotOptimize(run("filters.voxel_grid", params({{"leaf_m", 0.02}}), {{"in", inputs().scan}}, "out"));
 }
 void BM_RemovePlanes(benchmark::State& state) {
+  inputs();
   for (auto _ : state)
-    benchmark::DoNotOptimize(run("filters.remove_planes", params({{"max_kept_planes", std::int64_t{3}}}),
+    benchmark::DoNotOptimize(run("filters.remove_planes", params({{"max_kept_planes", std::int64_t{3}}, {"max_fit_points", std::int64_t{12000}}}),
                                  {{"in", inputs().downsampled}}, "out"));
 }
 void BM_LadderAxis(benchmark::State& state) {
+  inputs();
   for (auto _ : state)
     benchmark::DoNotOptimize(run("registration.ladder_axis", params({{"tolerance_m", 0.12}}),
                                  {{"candidates", inputs().candidates}, {"model", inputs().model}, {"floor_z", inputs().floor_z}},
