@@ -35,13 +35,6 @@ struct SceneRun {
   std::map<std::string, double> node_ms;
 };
 
-Eigen::Matrix4d matrix_from_json(const nlohmann::json& rows) {
-  Eigen::Matrix4d m;
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) m(r, c) = rows.at(r).at(c).get<double>();
-  return m;
-}
-
 double median(std::vector<double> v) {
   if (v.empty()) return NAN;
   std::sort(v.begin(), v.end());

@@ -13,6 +13,7 @@
 #include "ladder_geometry.hpp"
 #include "ladderflow/errors.hpp"
 #include "ladderflow/single_node.hpp"
+#include "result_json.hpp"
 
 namespace ladderflow::cli {
 
@@ -25,13 +26,6 @@ struct View {
   int depth_axis;      // drawn far to near along this axis...
   double depth_sign;   // ...which points this way toward the viewer
 };
-
-Eigen::Matrix4d matrix_from_json(const nlohmann::json& rows) {
-  Eigen::Matrix4d m;
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) m(r, c) = rows.at(r).at(c).get<double>();
-  return m;
-}
 
 nlohmann::json read_json(const std::string& path) {
   std::ifstream in(path);

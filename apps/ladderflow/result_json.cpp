@@ -17,6 +17,13 @@ nlohmann::json matrix_to_json(const Eigen::Matrix4d& matrix) {
   return rows;
 }
 
+Eigen::Matrix4d matrix_from_json(const nlohmann::json& rows) {
+  Eigen::Matrix4d m;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) m(r, c) = rows.at(r).at(c).get<double>();
+  return m;
+}
+
 nlohmann::json value_to_json(const Value& value) {
   if (value.empty()) return nullptr;
   switch (value.type()) {

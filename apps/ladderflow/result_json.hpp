@@ -11,6 +11,8 @@ namespace ladderflow::cli {
 
 nlohmann::json value_to_json(const Value& value);
 nlohmann::json matrix_to_json(const Eigen::Matrix4d& matrix);
+// The inverse of matrix_to_json; throws nlohmann::json::exception on a bad shape.
+Eigen::Matrix4d matrix_from_json(const nlohmann::json& rows);
 
 // The graph outputs named `pose`, `score` and `found` fill the fields of
 // the same meaning; every output is also listed under `outputs`.

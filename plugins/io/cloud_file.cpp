@@ -19,13 +19,14 @@
 namespace fs = std::filesystem;
 
 namespace ladderflow {
-namespace {
 
 std::string lower_extension(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   return ext;
 }
+
+namespace {
 
 bool has_field(const pcl::PCLPointCloud2& blob, const std::string& name) {
   return std::any_of(blob.fields.begin(), blob.fields.end(), [&](const pcl::PCLPointField& f) { return f.name == name; });

@@ -8,6 +8,9 @@
 
 namespace ladderflow {
 
+// The file's extension in lower case, with its dot (".pcd").
+std::string lower_extension(const std::string& path);
+
 // Reads a PCD or PLY file (by extension, case-insensitive). Points with a
 // non-finite coordinate are skipped and counted in `dropped`; normals are
 // kept when the file has normal_x/y/z. Throws std::runtime_error naming the

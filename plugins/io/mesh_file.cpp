@@ -21,12 +21,6 @@ namespace ladderflow {
 
 namespace {
 
-std::string lower_extension(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
-
 PointCloud sample_mesh(const pcl::PolygonMesh& mesh, std::size_t count, std::uint64_t seed, const std::string& path) {
   pcl::PointCloud<pcl::PointXYZ> vertices;
   pcl::fromPCLPointCloud2(mesh.cloud, vertices);
