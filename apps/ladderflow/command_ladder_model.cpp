@@ -13,7 +13,7 @@ int command_ladder_model(const Args& args) {
   std::set<std::string> options(dims.begin(), dims.end());
   const auto line = parse_command_line(args, options, {"help", "square-rungs"});
   if (line.flag("help") || line.positionals.size() != 1) {
-    std::cout << "usage: ladderflow ladder-model OUT.stl|OUT.ply [--inner-width-m W] [--height-m H]\n"
+    std::cout << "usage: ladderflow ladder-model OUT.stl|OUT.ply|OUT.obj [--inner-width-m W] [--height-m H]\n"
                  "         [--rail-depth-m D] [--rail-width-m W] [--rung-pitch-m P] [--first-rung-m Z]\n"
                  "         [--rung-diameter-m D] [--square-rungs]\n"
                  "Writes the parametric ladder as a CAD mesh in the model frame (metres).\n";
@@ -35,9 +35,10 @@ int command_ladder_model(const Args& args) {
   const std::string& out = line.positionals[0];
   const auto mesh = sim::triangulate(sim::ladder_primitives(spec));
   const std::string ext = out.size() > 4 ? out.substr(out.size() - 4) : "";
-  if (ext != ".stl" && ext != ".ply") throw UsageError(out + ": the model is written as .stl or .ply");
+  if (ext != ".stl" && ext != ".ply" && ext != ".obj") throw UsageError(out + ": the model is written as .stl, .ply or .obj");
   try {
     if (ext == ".stl") sim::write_binary_stl(out, mesh);
+    else if (ext == ".obj") sim::write_obj(out, mesh);
     else sim::write_ascii_ply(out, mesh);
   } catch (const std::runtime_error& e) {
     throw RunError(e.what());

@@ -20,7 +20,7 @@ const char* kUsage =
     "  eval GRAPH.yaml      score a graph on simulated scans   --scenes DIR [--repeat N] [--paper-table]\n"
     "  simulate SCENE.yaml  ray cast scenes into scans with truth   --out DIR\n"
     "  random-scenes        write the seeded random benchmark set   --out DIR [--count N] [--seed S]\n"
-    "  ladder-model OUT     write the parametric ladder as STL or PLY\n"
+    "  ladder-model OUT     write the parametric ladder as STL, PLY or OBJ\n"
     "  render CLOUD         draw a scan (and a result, a truth) to PNG   --out FILE.png\n"
     "\n"
     "Every command takes --plugin-path DIR (repeatable) and --help.\n"

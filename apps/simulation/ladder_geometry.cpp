@@ -141,3 +141,18 @@ void write_ascii_ply(const std::string& path, const Mesh& mesh) {
 }
 
 }  // namespace ladderflow::sim
+
+namespace ladderflow::sim {
+
+void write_obj(const std::string& path, const Mesh& mesh) {
+  const auto temporary = temporary_beside(path);
+  std::ofstream out(temporary);
+  out << "# ladderflow parametric ladder (metres, model frame)\n";
+  out.precision(9);
+  for (const auto& v : mesh.vertices) out << "v " << v.x() << ' ' << v.y() << ' ' << v.z() << '\n';
+  for (const auto& t : mesh.triangles) out << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
+  out.close();
+  commit(temporary, path, static_cast<bool>(out));
+}
+
+}  // namespace ladderflow::sim

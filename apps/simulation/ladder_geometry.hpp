@@ -48,9 +48,9 @@ struct Mesh {
 
 Mesh triangulate(const std::vector<Primitive>& primitives, int cylinder_segments = 24);
 
-// Writers for the two CAD formats the model reader accepts besides OBJ.
-// Both write atomically (temporary file, then rename). Throw on failure.
+// Writers for the CAD formats the model reader accepts. All write atomically (temporary file, then rename). Throw on failure.
 void write_binary_stl(const std::string& path, const Mesh& mesh);
 void write_ascii_ply(const std::string& path, const Mesh& mesh);
+void write_obj(const std::string& path, const Mesh& mesh);
 
 }  // namespace ladderflow::sim

@@ -77,7 +77,7 @@ TEST(CliTools, LadderModelAndRandomScenes) {
   const auto dir = ladderflow::test::temporary_dir("cli_model");
   auto r = run_cli("ladder-model " + dir + "/l.step");
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.output.find("the model is written as .stl or .ply"), std::string::npos);
+  EXPECT_NE(r.output.find("the model is written as .stl, .ply or .obj"), std::string::npos);
   r = run_cli("ladder-model " + dir + "/l.stl --rung-pitch-m -1");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("--rung-pitch-m takes a length in metres"), std::string::npos);

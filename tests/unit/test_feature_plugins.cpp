@@ -139,7 +139,7 @@ TEST(ReadModel, SamplesTheBundledStlWithNormalsAndSymmetries) {
   EXPECT_EQ(run("io.read_model", params, {}).at("model").get<Model>().cloud.points, model.cloud.points);
 }
 
-TEST(ReadModel, ReadsPlyMeshesAndPointClouds) {
+TEST(ReadModel, ReadsPlyAndObjMeshesAndPointClouds) {
   const std::string dir = test::temporary_dir("models");
   ASSERT_EQ(test::run_cli("ladder-model " + dir + "/l.ply --height-m 2").status, 0);
   Params params;
@@ -149,6 +149,15 @@ TEST(ReadModel, ReadsPlyMeshesAndPointClouds) {
   float top = 0;
   for (const auto& p : mesh_model.cloud.points) top = std::max(top, p.z());
   EXPECT_NEAR(top, 2.0f, 0.01f);
+  // The same ladder as OBJ.
+  ASSERT_EQ(test::run_cli("ladder-model " + dir + "/l.obj --height-m 2").status, 0);
+  params.set("path", dir + "/l.obj");
+  const auto& obj_model = run("io.read_model", params, {}).at("model").get<Model>();
+  ASSERT_EQ(obj_model.cloud.size(), 2000u);
+  float obj_top = 0;
+  for (const auto& p : obj_model.cloud.points) obj_top = std::max(obj_top, p.z());
+  EXPECT_NEAR(obj_top, 2.0f, 0.01f);
+  params.set("path", dir + "/l.ply");
   // A PCD of bare points: used as it is, normals estimated.
   Params write;
   write.set("path", dir + "/points.pcd");
