@@ -3,10 +3,12 @@
 // checked against the simulator's truth.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "../support/test_support.hpp"
 #include "laser_scanner.hpp"
+#include "random_scenes.hpp"
 #include "ladderflow/single_node.hpp"
 #include "pose_metrics.hpp"
 
@@ -149,4 +151,42 @@ ladders:
   EXPECT_NEAR(ladder["rung_pitch_m"].get<double>(), 0.25, 0.005);
   EXPECT_NEAR(ladder["clear_width_m"].get<double>(), 0.38, 0.01);
   EXPECT_NEAR(ladder["lean_deg"].get<double>(), 8.0, 1.0);
+}
+
+// A small subset of the random benchmark set (random-scenes --seed 1,
+// scenes 0 to 13; docs/results.md has the whole set): clutter, lean, noise
+// and distance vary, scene 13 has no ladder. The bound is looser than the
+// whole set's 69.9%: at least 9 of the 13 ladders, and never a wrong pose
+// reported as found.
+TEST(LadderGraph, RandomBenchmarkSubset) {
+  sim::RandomSceneOptions options;
+  options.seed = 1;
+  int ladders = 0, successes = 0, wrong_found = 0;
+  for (int index = 0; index < 14; ++index) {
+    const std::string dir = test::temporary_dir("random_subset_" + std::to_string(index));
+    std::ofstream(dir + "/scene.yaml") << sim::random_scene_yaml(options, index);
+    const sim::Scene scene = sim::load_scene(dir + "/scene.yaml");
+    const sim::Scan scan = sim::simulate_scan(scene);
+    Params write;
+    write.set("path", dir + "/scan.pcd");
+    run_single_node(test::registry(), "io.write_cloud", write, {{"in", Value::of(scan.cloud)}});
+    const auto graph = validate_graph(parse_graph_file(test::source_dir() + "/graphs/ladder.yaml"), test::registry(),
+                                      {{"scene", dir + "/scan.pcd"}});
+    Executor executor(graph);
+    const RunResult result = executor.run();
+    const bool found = result.output(graph, "found").get<bool>();
+    if (scan.T_sensor_model.empty()) {
+      EXPECT_FALSE(found) << "scene " << index << " has no ladder";
+      continue;
+    }
+    ++ladders;
+    const auto e = eval::pose_error(result.output(graph, "pose").get<Pose>().matrix, scan.T_sensor_model[0],
+                                    result.output(graph, "model").get<Model>().symmetries);
+    const bool right = eval::is_success(e);
+    successes += found && right;
+    wrong_found += found && !right;
+  }
+  EXPECT_EQ(ladders, 13);
+  EXPECT_GE(successes, 9);
+  EXPECT_EQ(wrong_found, 0);
 }
