@@ -63,112 +63,8 @@ std::vector<Eigen::Matrix4d> default_symmetries() {
   return {Eigen::Matrix4d::Identity(), half};
 }
 
-const char* kHelp =
-    "usage: ladderflow eval GRAPH.yaml --scenes DIR [--param NAME=VALUE]... [--repeat N]\n"
-    "                      [--output FILE.json] [--paper-table] [--threads N] [--quiet]\n"
-    "Runs the graph on every DIR/*.truth.json scan (parameter `scene` set to its scan,\n"
-    "`seed` to the base seed + repeat), scores each estimate modulo the model's\n"
-    "symmetries, and prints a line per run and a summary. --paper-table prints the\n"
-    "layout of the paper's Tables 1 to 3 (means over the repeats, per scene).\n";
-
-}  // namespace
-
-int command_eval(const Args& args) {
-  const auto line = parse_command_line(args, {"scenes", "param", "repeat", "output", "threads", "plugin-path"},
-                                       {"help", "paper-table", "quiet"});
-  if (line.flag("help")) {
-    std::cout << kHelp;
-    return 0;
-  }
-  if (line.positionals.size() != 1 || line.option("scenes").empty()) throw UsageError(std::string("eval takes a graph and --scenes DIR\n") + kHelp);
-  const std::string graph_path = line.positionals[0];
-  const std::string dir = line.option("scenes");
-  if (!fs::is_directory(dir)) throw UsageError(dir + ": no such scene folder");
-  const int repeats = line.integer_option("repeat", 1, 1, 10000);
-  const int threads = line.integer_option("threads", 0, 0, 1024);
-  const std::string output = line.option("output");
-  if (!output.empty()) check_output_path(output);
-
-  std::vector<fs::path> truths;
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    const std::string name = entry.path().filename().string();
-    if (name.size() > 11 && name.substr(name.size() - 11) == ".truth.json") truths.push_back(entry.path());
-  }
-  std::sort(truths.begin(), truths.end());
-  if (truths.empty()) throw UsageError(dir + ": no *.truth.json files (make them with ladderflow simulate)");
-
-  auto params = line.graph_params();
-  int base_seed = 1;
-  if (params.count("seed")) base_seed = std::atoi(params["seed"].c_str());
-
-  // Read once: every run uses the same graph and the same loaded plugins.
-  const GraphDef definition = parse_graph_file(graph_path);
-  PluginRegistry registry(PluginRegistry::default_search_dirs(line.all("plugin-path")));
-  std::vector<SceneRun> runs;
-  for (const auto& truth_path : truths) {
-    nlohmann::json truth;
-    try {
-      std::ifstream in(truth_path);
-      truth = nlohmann::json::parse(in);
-    } catch (const std::exception& e) {
-      throw RunError(truth_path.string() + ": cannot read the truth file: " + e.what());
-    }
-    const std::string scan = (truth_path.parent_path() / truth.at("scan").get<std::string>()).string();
-    const bool has_ladder = !truth.at("ladders").empty();
-    for (int r = 0; r < repeats; ++r) {
-      auto run_params = params;
-      run_params["scene"] = scan;
-      run_params["seed"] = std::to_string(base_seed + r);
-      GraphSession session;
-      session.graph = validate_graph(definition, registry, run_params);
-      Executor executor(session.graph);
-      RunOptions options;
-      options.threads = threads;
-      const RunResult result = executor.run(options);
-      const auto json = result_to_json(session.graph, result);
-
-      SceneRun run;
-      run.name = truth.at("name").get<std::string>();
-      run.repeat = r;
-      run.has_ladder = has_ladder;
-      run.found = json["found"].get<bool>();
-      run.score = json["score"].is_number() ? json["score"].get<double>() : NAN;
-      run.ms = result.total_ms;
-      run.ms_no_io = result.total_ms;
-      for (const auto& pass : result.passes)
-        for (const auto& node : pass.runs) {
-          run.node_ms[node.node] += node.ms;
-          if (node.type.rfind("io.", 0) == 0) run.ms_no_io -= node.ms;
-        }
-      if (has_ladder && !json["T_sensor_model"].is_null()) {
-        std::vector<Eigen::Matrix4d> symmetries = default_symmetries();
-        const Value model = result.output(session.graph, "model");
-        if (!model.empty() && model.type() == PortType::Model) symmetries = model.get<Model>().symmetries;
-        const Eigen::Matrix4d true_pose = matrix_from_json(truth["ladders"][0]["T_sensor_model"]);
-        run.error = eval::pose_error(matrix_from_json(json["T_sensor_model"]), true_pose, symmetries);
-        run.has_error = true;
-        for (const auto& pass : json["passes"])
-          if (!pass["T_sensor_model"].is_null())
-            run.pass_errors.push_back(eval::pose_error(matrix_from_json(pass["T_sensor_model"]), true_pose, symmetries));
-      }
-      run.success = has_ladder ? (run.found && run.has_error && eval::is_success(run.error)) : !run.found;
-      if (!line.flag("quiet")) {
-        std::printf("%-16s rep %2d  %-9s found=%-5s", run.name.c_str(), r, has_ladder ? "ladder" : "no-ladder",
-                    run.found ? "true" : "false");
-        if (run.has_error)
-          std::printf("  pos %7.4f m (x %+7.4f y %+7.4f z %+7.4f)  rot %6.2f deg  yaw %6.2f deg",
-                      run.error.position_m, run.error.position_xyz_m.x(), run.error.position_xyz_m.y(),
-                      run.error.position_xyz_m.z(), run.error.rotation_deg, run.error.yaw_deg);
-        if (run.pass_errors.size() > 1)
-          std::printf("  [pass 1: %.4f m, %.2f deg]", run.pass_errors[0].position_m, run.pass_errors[0].rotation_deg);
-        std::printf("  %s  %7.1f ms\n", run.success ? "ok  " : "FAIL", run.ms);
-        std::fflush(stdout);
-      }
-      runs.push_back(std::move(run));
-    }
-  }
-
-  // Summary.
+nlohmann::json summarize(const std::string& graph_path, const std::vector<SceneRun>& runs, const std::string& dir,
+                         int repeats, bool paper_table) {
   std::size_t ladder_runs = 0, ladder_ok = 0, empty_runs = 0, empty_ok = 0;
   std::vector<double> pos, rot, yaw, ex, ey, ez, times, times_no_io;
   std::map<std::string, std::vector<double>> node_times;
@@ -208,7 +104,7 @@ int command_eval(const Args& args) {
   for (const auto& n : node_times) std::printf(" %s %.1f;", n.first.c_str(), mean(n.second));
   std::printf("\n");
 
-  if (line.flag("paper-table")) {
+  if (paper_table) {
     std::printf("\nPaper layout (Tables 1-3), means over %d repeat(s); sensor x is the optical axis. The paper's\n"
                 "\"position error\" is horizontal (from x and y only); ours is 3D, height included:\n", repeats);
     std::printf("%-16s %-24s %-26s %-22s %-18s %-18s %s\n", "pattern", "error lateral (paper x) m",
@@ -232,7 +128,7 @@ int command_eval(const Args& args) {
     }
   }
 
-  if (!output.empty()) {
+  {
     nlohmann::json json;
     json["graph"] = graph_path;
     json["scenes"] = dir;
@@ -265,7 +161,147 @@ int command_eval(const Args& args) {
       list.push_back(r);
     }
     json["runs"] = list;
-    write_json_atomically(output, json);
+    return json;
+  }
+}
+
+const char* kHelp =
+    "usage: ladderflow eval GRAPH.yaml [GRAPH.yaml]... --scenes DIR [--param NAME=VALUE]... [--repeat N]\n"
+    "                      [--output FILE.json] [--paper-table] [--threads N] [--quiet]\n"
+    "Runs the graph on every DIR/*.truth.json scan (parameter `scene` set to its scan,\n"
+    "`seed` to the base seed + repeat), scores each estimate modulo the model's\n"
+    "symmetries, and prints a line per run and a summary. --paper-table prints the\n"
+    "layout of the paper's Tables 1 to 3 (means over the repeats, per scene). With several\n"
+    "graphs, each scan is run through each graph in turn, and a comparison (time ratios\n"
+    "to the first graph, measured in this one run) closes the report.\n";
+
+}  // namespace
+
+int command_eval(const Args& args) {
+  const auto line = parse_command_line(args, {"scenes", "param", "repeat", "output", "threads", "plugin-path"},
+                                       {"help", "paper-table", "quiet"});
+  if (line.flag("help")) {
+    std::cout << kHelp;
+    return 0;
+  }
+  if (line.positionals.empty() || line.option("scenes").empty())
+    throw UsageError(std::string("eval takes one or more graphs and --scenes DIR\n") + kHelp);
+  const std::vector<std::string>& graph_paths = line.positionals;
+  const std::string dir = line.option("scenes");
+  if (!fs::is_directory(dir)) throw UsageError(dir + ": no such scene folder");
+  const int repeats = line.integer_option("repeat", 1, 1, 10000);
+  const int threads = line.integer_option("threads", 0, 0, 1024);
+  const std::string output = line.option("output");
+  if (!output.empty()) check_output_path(output);
+
+  std::vector<fs::path> truths;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() > 11 && name.substr(name.size() - 11) == ".truth.json") truths.push_back(entry.path());
+  }
+  std::sort(truths.begin(), truths.end());
+  if (truths.empty()) throw UsageError(dir + ": no *.truth.json files (make them with ladderflow simulate)");
+
+  auto params = line.graph_params();
+  int base_seed = 1;
+  if (params.count("seed")) base_seed = std::atoi(params["seed"].c_str());
+
+  // Read once: every run uses the same graphs and the same loaded plugins.
+  std::vector<GraphDef> definitions;
+  for (const auto& path : graph_paths) definitions.push_back(parse_graph_file(path));
+  PluginRegistry registry(PluginRegistry::default_search_dirs(line.all("plugin-path")));
+  std::vector<std::vector<SceneRun>> runs_by_graph(graph_paths.size());
+  for (const auto& truth_path : truths) {
+    nlohmann::json truth;
+    try {
+      std::ifstream in(truth_path);
+      truth = nlohmann::json::parse(in);
+    } catch (const std::exception& e) {
+      throw RunError(truth_path.string() + ": cannot read the truth file: " + e.what());
+    }
+    const std::string scan = (truth_path.parent_path() / truth.at("scan").get<std::string>()).string();
+    const bool has_ladder = !truth.at("ladders").empty();
+    for (int r = 0; r < repeats; ++r) {
+      for (std::size_t g = 0; g < graph_paths.size(); ++g) {
+        auto run_params = params;
+        run_params["scene"] = scan;
+        run_params["seed"] = std::to_string(base_seed + r);
+        GraphSession session;
+        session.graph = validate_graph(definitions[g], registry, run_params);
+        Executor executor(session.graph);
+        RunOptions options;
+        options.threads = threads;
+        const RunResult result = executor.run(options);
+        const auto json = result_to_json(session.graph, result);
+
+      SceneRun run;
+        run.name = truth.at("name").get<std::string>();
+        run.repeat = r;
+        run.has_ladder = has_ladder;
+        run.found = json["found"].get<bool>();
+        run.score = json["score"].is_number() ? json["score"].get<double>() : NAN;
+        run.ms = result.total_ms;
+        run.ms_no_io = result.total_ms;
+        for (const auto& pass : result.passes)
+          for (const auto& node : pass.runs) {
+            run.node_ms[node.node] += node.ms;
+            if (node.type.rfind("io.", 0) == 0) run.ms_no_io -= node.ms;
+          }
+        if (has_ladder && !json["T_sensor_model"].is_null()) {
+          std::vector<Eigen::Matrix4d> symmetries = default_symmetries();
+          const Value model = result.output(session.graph, "model");
+          if (!model.empty() && model.type() == PortType::Model) symmetries = model.get<Model>().symmetries;
+          const Eigen::Matrix4d true_pose = matrix_from_json(truth["ladders"][0]["T_sensor_model"]);
+          run.error = eval::pose_error(matrix_from_json(json["T_sensor_model"]), true_pose, symmetries);
+          run.has_error = true;
+          for (const auto& pass : json["passes"])
+            if (!pass["T_sensor_model"].is_null())
+              run.pass_errors.push_back(eval::pose_error(matrix_from_json(pass["T_sensor_model"]), true_pose, symmetries));
+        }
+        run.success = has_ladder ? (run.found && run.has_error && eval::is_success(run.error)) : !run.found;
+        if (!line.flag("quiet")) {
+          if (graph_paths.size() > 1) std::printf("%-24s ", fs::path(graph_paths[g]).filename().c_str());
+          std::printf("%-16s rep %2d  %-9s found=%-5s", run.name.c_str(), r, has_ladder ? "ladder" : "no-ladder",
+                      run.found ? "true" : "false");
+          if (run.has_error)
+            std::printf("  pos %7.4f m (x %+7.4f y %+7.4f z %+7.4f)  rot %6.2f deg  yaw %6.2f deg",
+                        run.error.position_m, run.error.position_xyz_m.x(), run.error.position_xyz_m.y(),
+                        run.error.position_xyz_m.z(), run.error.rotation_deg, run.error.yaw_deg);
+          if (run.pass_errors.size() > 1)
+            std::printf("  [pass 1: %.4f m, %.2f deg]", run.pass_errors[0].position_m, run.pass_errors[0].rotation_deg);
+          std::printf("  %s  %7.1f ms\n", run.success ? "ok  " : "FAIL", run.ms);
+          std::fflush(stdout);
+        }
+        runs_by_graph[g].push_back(std::move(run));
+      }
+    }
+  }
+
+  std::vector<nlohmann::json> summaries;
+  for (std::size_t g = 0; g < graph_paths.size(); ++g)
+    summaries.push_back(summarize(graph_paths[g], runs_by_graph[g], dir, repeats, line.flag("paper-table")));
+  if (graph_paths.size() > 1) {
+    std::printf("\nComparison on the same scans, in this one run (time ratio: median time over %s's):\n",
+                graph_paths[0].c_str());
+    std::printf("%-28s %-10s %-10s %-14s %-14s %-12s %s\n", "graph", "success", "rejection", "median pos m",
+                "median rot deg", "median ms", "time ratio");
+    for (const auto& s : summaries) {
+      const double ratio = s["median_time_ms"].get<double>() / summaries[0]["median_time_ms"].get<double>();
+      std::printf("%-28s %-10.3f %-10.3f %-14.4f %-14.3f %-12.1f %.2f\n",
+                  fs::path(s["graph"].get<std::string>()).filename().c_str(), s.value("success_rate", NAN),
+                  s.value("rejection_rate", NAN), s.value("median_position_error_m", NAN),
+                  s.value("median_rotation_error_deg", NAN), s["median_time_ms"].get<double>(), ratio);
+    }
+  }
+  if (!output.empty()) {
+    if (summaries.size() == 1) {
+      write_json_atomically(output, summaries[0]);
+    } else {
+      nlohmann::json all;
+      all["scenes"] = dir;
+      all["graphs"] = summaries;
+      write_json_atomically(output, all);
+    }
   }
   return 0;
 }

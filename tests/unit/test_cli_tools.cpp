@@ -86,3 +86,18 @@ TEST(CliTools, LadderModelAndRandomScenes) {
   EXPECT_TRUE(fs::exists(dir + "/set/random_002.yaml"));
   EXPECT_FALSE(fs::exists(dir + "/set/random_000.pcd"));
 }
+
+TEST(CliTools, EvalComparesSeveralGraphsInOneRun) {
+  const auto dir = ladderflow::test::temporary_dir("cli_eval_compare");
+  ASSERT_EQ(run_cli("simulate " + ladderflow::test::source_dir() + "/scenes/pattern1.yaml --out " + dir).status, 0);
+  const std::string graphs = ladderflow::test::source_dir() + "/graphs/";
+  const auto r = run_cli("eval " + graphs + "ladder.yaml " + graphs + "ladder_paper.yaml --scenes " + dir + " --quiet --output " +
+                         dir + "/compare.json");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("Comparison on the same scans, in this one run"), std::string::npos) << r.output;
+  std::ifstream in(dir + "/compare.json");
+  const auto json = nlohmann::json::parse(in);
+  ASSERT_EQ(json["graphs"].size(), 2u);
+  EXPECT_EQ(json["graphs"][0]["success_rate"].get<double>(), 1.0);  // the default graph finds pattern 1
+  EXPECT_EQ(json["graphs"][1]["runs"].size(), 1u);
+}
