@@ -33,7 +33,7 @@ nodes:
     params: {leaf_m: 0.02}
   - id: planes
     type: filters.remove_planes
-    params: {distance_m: 0.02, min_area_m2: 1.5, max_kept_planes: 3, max_fit_points: 12000, noise_adaptive: true, seed: "${seed}"}
+    params: {distance_m: 0.02, min_area_m2: 1.5, max_kept_planes: 3, max_fit_points: 6000, noise_adaptive: true, seed: "${seed}"}
   - id: nonplanar
     type: filters.remove_large_clusters
     params: {tolerance_m: 0.05, max_thickness_m: 0.10, min_extent_m: 0.3}
@@ -67,7 +67,7 @@ nodes:
     type: geometry.select_pose
   - id: refine
     type: registration.icp_cloud
-    params: {distances_m: [0.08, 0.04, 0.02], iterations: 8}
+    params: {distances_m: [0.08, 0.04, 0.02], iterations: 5}
   - id: describe                 # rungs, pitch, width, lean, foot, face normal: for the climbing planner
     type: geometry.ladder_description
   - id: verify
