@@ -39,7 +39,7 @@ struct Inputs {
                               {{"in", scan}}, "out");
     downsampled = run("filters.voxel_grid", params({{"leaf_m", 0.02}}), {{"in", cropped}}, "out");
     auto planes = run_single_node(registry(), "filters.remove_planes",
-                                  params({{"max_kept_planes", std::int64_t{3}}, {"max_fit_points", std::int64_t{12000}}}),
+                                  params({{"max_kept_planes", std::int64_t{3}}, {"max_fit_points", std::int64_t{6000}}}),
                                   {{"in", downsampled}});
     floor_z = planes.at("floor_z_m");
     Value v = run("filters.remove_large_clusters", Params(), {{"in", planes.at("out")}}, "out");
@@ -69,7 +69,7 @@ void BM_VoxelGrid(benchmark::State& state) {
 void BM_RemovePlanes(benchmark::State& state) {
   inputs();
   for (auto _ : state)
-    benchmark::DoNotOptimize(run("filters.remove_planes", params({{"max_kept_planes", std::int64_t{3}}, {"max_fit_points", std::int64_t{12000}}}),
+    benchmark::DoNotOptimize(run("filters.remove_planes", params({{"max_kept_planes", std::int64_t{3}}, {"max_fit_points", std::int64_t{6000}}}),
                                  {{"in", inputs().downsampled}}, "out"));
 }
 void BM_LadderAxis(benchmark::State& state) {
@@ -83,7 +83,7 @@ void BM_IcpCloud(benchmark::State& state) {
   const Value initial = run("registration.ladder_axis", params({{"tolerance_m", 0.12}}),
                             {{"candidates", inputs().candidates}, {"model", inputs().model}, {"floor_z", inputs().floor_z}}, "pose");
   for (auto _ : state)
-    benchmark::DoNotOptimize(run("registration.icp_cloud", params({{"iterations", std::int64_t{8}}}),
+    benchmark::DoNotOptimize(run("registration.icp_cloud", params({{"iterations", std::int64_t{5}}}),
                                  {{"model", inputs().model_cloud}, {"scene", inputs().fine_scene}, {"initial", initial}}, "pose"));
 }
 void BM_VectorPairKeypoints(benchmark::State& state) {
