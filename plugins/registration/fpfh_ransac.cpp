@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <mutex>
 
+#include "../common/pcl_conversions.hpp"
 #include "ladderflow/plugin.hpp"
 
 namespace ladderflow {
@@ -22,17 +23,6 @@ namespace {
 
 using PointT = pcl::PointNormal;
 using Features = pcl::PointCloud<pcl::FPFHSignature33>;
-
-pcl::PointCloud<PointT>::Ptr to_pcl(const PointCloud& cloud) {
-  auto out = pcl::make_shared<pcl::PointCloud<PointT>>();
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    PointT p;
-    p.getVector3fMap() = cloud.points[i];
-    p.getNormalVector3fMap() = cloud.normals[i];
-    out->push_back(p);
-  }
-  return out;
-}
 
 Features::Ptr fpfh(const pcl::PointCloud<PointT>::Ptr& cloud, double radius) {
   pcl::FPFHEstimation<PointT, PointT, pcl::FPFHSignature33> estimation;
@@ -83,8 +73,8 @@ class FpfhRansac : public Node {
   }
 
   void process(ProcessContext& context) override {
-    const auto source = to_pcl(context.input<PointCloud>("source"));
-    const auto target = to_pcl(context.input<PointCloud>("target"));
+    const auto source = pcl_bridge::to_pcl_normals(context.input<PointCloud>("source"));
+    const auto target = pcl_bridge::to_pcl_normals(context.input<PointCloud>("target"));
     if (source->size() < 10 || target->size() < 10) {
       context.note("too few points for FPFH alignment");
       context.output("pose", Pose{});

@@ -11,6 +11,7 @@
 //     params: {distances_m: [0.08, 0.04, 0.02]}
 #include <pcl/registration/icp.h>
 
+#include "../common/pcl_conversions.hpp"
 #include "../common/visible_model.hpp"
 #include "ladderflow/plugin.hpp"
 
@@ -47,13 +48,7 @@ class IcpCloud : public Node {
     Eigen::Matrix4d pose = context.input<Pose>("initial").matrix;
     double rms = std::numeric_limits<double>::infinity();
     bool converged = false;
-    auto target = pcl::make_shared<pcl::PointCloud<pcl::PointNormal>>();
-    for (std::size_t i = 0; i < scene.size(); ++i) {
-      pcl::PointNormal q;
-      q.getVector3fMap() = scene.points[i];
-      q.getNormalVector3fMap() = scene.normals[i];
-      target->push_back(q);
-    }
+    const auto target = pcl_bridge::to_pcl_normals(scene);
     if (target->size() >= 10) {
       for (double distance : distances_) {
         // The visible side for the current pose, in the sensor frame; ICP
