@@ -213,14 +213,18 @@ int command_eval(const Args& args) {
   std::vector<std::vector<SceneRun>> runs_by_graph(graph_paths.size());
   for (const auto& truth_path : truths) {
     nlohmann::json truth;
+    std::string scan;
+    bool has_ladder = false;
     try {
       std::ifstream in(truth_path);
       truth = nlohmann::json::parse(in);
+      scan = (truth_path.parent_path() / truth.at("scan").get<std::string>()).string();
+      has_ladder = !truth.at("ladders").empty();
+      truth.at("name").get<std::string>();
+      if (has_ladder) matrix_from_json(truth["ladders"][0].at("T_sensor_model"));
     } catch (const std::exception& e) {
       throw RunError(truth_path.string() + ": cannot read the truth file: " + e.what());
     }
-    const std::string scan = (truth_path.parent_path() / truth.at("scan").get<std::string>()).string();
-    const bool has_ladder = !truth.at("ladders").empty();
     for (int r = 0; r < repeats; ++r) {
       for (std::size_t g = 0; g < graph_paths.size(); ++g) {
         auto run_params = params;

@@ -101,3 +101,25 @@ TEST(CliTools, EvalComparesSeveralGraphsInOneRun) {
   EXPECT_EQ(json["graphs"][0]["success_rate"].get<double>(), 1.0);  // the default graph finds pattern 1
   EXPECT_EQ(json["graphs"][1]["runs"].size(), 1u);
 }
+
+TEST(CliTools, BadTruthAndResultFilesAreNamed) {
+  const auto dir = ladderflow::test::temporary_dir("cli_bad_json");
+  std::ofstream(dir + "/broken.truth.json") << "{\"name\": \"broken\", \"scan\": ";
+  auto r = run_cli("eval " + ladderflow::test::source_dir() + "/graphs/ladder.yaml --scenes " + dir);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find(dir + "/broken.truth.json: cannot read the truth file"), std::string::npos) << r.output;
+  fs::remove(dir + "/broken.truth.json");
+  std::ofstream(dir + "/partial.truth.json") << "{\"name\": \"partial\", \"scan\": \"p.pcd\"}";
+  r = run_cli("eval " + ladderflow::test::source_dir() + "/graphs/ladder.yaml --scenes " + dir);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find(dir + "/partial.truth.json: cannot read the truth file"), std::string::npos) << r.output;
+  r = run_cli("eval " + ladderflow::test::source_dir() + "/graphs/ladder.yaml --scenes " + dir + "/none");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find(dir + "/none: no such scene folder"), std::string::npos) << r.output;
+  std::ofstream(dir + "/result.json") << "not json";
+  r = run_cli("render " + ladderflow::test::source_dir() + "/data/scans/pattern1.pcd --result " + dir + "/result.json --out " +
+              dir + "/p.png");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find(dir + "/result.json: not valid JSON"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir + "/p.png"));
+}
