@@ -11,9 +11,7 @@
 //     params: {tolerance_m: 0.05, max_thickness_m: 0.10, min_extent_m: 0.3}
 #include <cmath>
 
-#include "../common/cloud_ops.hpp"
-#include "../common/euclidean_clusters.hpp"
-#include "../common/point_shape.hpp"
+#include "../common/cluster_filter.hpp"
 #include "ladderflow/plugin.hpp"
 
 namespace ladderflow {
@@ -46,21 +44,13 @@ class RemoveLargeClusters : public Node {
     double max_thickness = max_thickness_;
     if (context.has_input("noise_sigma") && std::isfinite(context.input<double>("noise_sigma")))
       max_thickness += 3.3 * context.input<double>("noise_sigma");  // both 90th percentiles of the noise
-    std::vector<int> kept;
-    std::int64_t removed = 0;
-    for (const auto& cluster : euclidean_clusters(cloud, tolerance_)) {
-      const PointShape shape = point_shape(cloud.points, cluster);
+    auto result = filter_clusters(cloud, tolerance_, [&](const std::vector<int>& cluster, const PointShape& shape) {
       const bool non_planar = robust_thickness(cloud.points, cluster, shape) > max_thickness;
       const bool large = shape.extent[0] >= min_extent_;
-      if (non_planar && large && cluster.size() >= 3) {
-        ++removed;
-        continue;
-      }
-      kept.insert(kept.end(), cluster.begin(), cluster.end());
-    }
-    std::sort(kept.begin(), kept.end());
-    context.output("out", select(cloud, kept));
-    context.output("removed", removed);
+      return non_planar && large && cluster.size() >= 3;
+    });
+    context.output("out", std::move(result.kept));
+    context.output("removed", result.removed);
   }
 
  private:

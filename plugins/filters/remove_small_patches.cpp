@@ -7,9 +7,7 @@
 //   - id: patches
 //     type: filters.remove_small_patches
 //     params: {tolerance_m: 0.05, min_extent_m: 1.0}
-#include "../common/cloud_ops.hpp"
-#include "../common/euclidean_clusters.hpp"
-#include "../common/point_shape.hpp"
+#include "../common/cluster_filter.hpp"
 #include "ladderflow/plugin.hpp"
 
 namespace ladderflow {
@@ -37,19 +35,11 @@ class RemoveSmallPatches : public Node {
 
   void process(ProcessContext& context) override {
     const auto& cloud = context.input<PointCloud>("in");
-    std::vector<int> kept;
-    std::int64_t removed = 0;
-    for (const auto& cluster : euclidean_clusters(cloud, tolerance_)) {
-      const PointShape shape = point_shape(cloud.points, cluster);
-      if (cluster.size() < min_points_ || shape.extent[0] < min_extent_) {
-        ++removed;
-        continue;
-      }
-      kept.insert(kept.end(), cluster.begin(), cluster.end());
-    }
-    std::sort(kept.begin(), kept.end());
-    context.output("out", select(cloud, kept));
-    context.output("removed", removed);
+    auto result = filter_clusters(cloud, tolerance_, [&](const std::vector<int>& cluster, const PointShape& shape) {
+      return cluster.size() < min_points_ || shape.extent[0] < min_extent_;
+    });
+    context.output("out", std::move(result.kept));
+    context.output("removed", result.removed);
   }
 
  private:
