@@ -9,15 +9,17 @@
 
 namespace ladderflow::pcl_bridge {
 
-inline pcl::PointCloud<pcl::PointXYZ>::Ptr to_pcl(const PointCloud& cloud) {
+inline pcl::PointCloud<pcl::PointXYZ>::Ptr to_pcl(const std::vector<Eigen::Vector3f>& points) {
   auto out = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  out->points.resize(cloud.size());
-  for (std::size_t i = 0; i < cloud.size(); ++i) out->points[i].getVector3fMap() = cloud.points[i];
-  out->width = static_cast<std::uint32_t>(cloud.size());
+  out->points.resize(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) out->points[i].getVector3fMap() = points[i];
+  out->width = static_cast<std::uint32_t>(points.size());
   out->height = 1;
   out->is_dense = true;
   return out;
 }
+
+inline pcl::PointCloud<pcl::PointXYZ>::Ptr to_pcl(const PointCloud& cloud) { return to_pcl(cloud.points); }
 
 inline pcl::PointCloud<pcl::PointNormal>::Ptr to_pcl_normals(const PointCloud& cloud) {
   auto out = pcl::make_shared<pcl::PointCloud<pcl::PointNormal>>();

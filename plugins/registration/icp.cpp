@@ -20,13 +20,6 @@
 namespace ladderflow {
 namespace {
 
-pcl::PointCloud<pcl::PointXYZ>::Ptr to_pcl(const std::vector<Eigen::Vector3f>& points) {
-  auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  cloud->resize(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) (*cloud)[i].getVector3fMap() = points[i];
-  return cloud;
-}
-
 class Icp : public Node {
  public:
   static Contract contract() {
@@ -70,8 +63,8 @@ class Icp : public Node {
       return;
     }
     pcl::IterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> icp;
-    icp.setInputSource(to_pcl(source.points));
-    icp.setInputTarget(to_pcl(target.points));
+    icp.setInputSource(pcl_bridge::to_pcl(source.points));
+    icp.setInputTarget(pcl_bridge::to_pcl(target.points));
     icp.setMaxCorrespondenceDistance(max_distance_);
     icp.setMaximumIterations(iterations_);
     icp.setTransformationEpsilon(epsilon_);

@@ -121,3 +121,34 @@ TEST(Validator, GraphDirIsTheGraphFilesFolder) {
                                     ladderflow::test::registry());
   EXPECT_EQ(graph.nodes[0].params.string("path"), "/srv/graphs/s.pcd");
 }
+
+// What a contract's ranges cannot say, each plugin's configure() rejects.
+TEST(Validator, ConfigureRejectionsOfThePlugins) {
+  struct Case {
+    std::string type;
+    std::vector<std::pair<std::string, ParamValue>> params;
+    std::string message;
+  };
+  const std::vector<Case> cases{
+      {"io.write_cloud", {{"path", std::string("x.pcd")}, {"format", std::string("zip")}},
+       "format must be binary, binary_compressed or ascii, not 'zip'"},
+      {"filters.remove_outliers", {{"method", std::string("median")}}, "method must be statistical or radius, not 'median'"},
+      {"io.read_model", {{"path", std::string("m.stl")}, {"symmetry", std::string("mirror")}},
+       "symmetry must be half_turn_z or none, not 'mirror'"},
+      {"registration.icp_cloud", {{"distances_m", std::vector<double>{}}}, "distances_m needs at least one distance"},
+  };
+  for (const auto& c : cases) {
+    const NodeType* type = ladderflow::test::registry().find(c.type);
+    ASSERT_NE(type, nullptr) << c.type;
+    Params params;
+    for (const auto& spec : type->contract.params)
+      if (spec.default_value) params.set(spec.name, *spec.default_value);
+    for (const auto& [name, value] : c.params) params.set(name, value);
+    try {
+      type->instantiate()->configure(params);
+      ADD_FAILURE() << c.type << " accepted";
+    } catch (const std::exception& e) {
+      EXPECT_EQ(std::string(e.what()), c.message) << c.type;
+    }
+  }
+}
