@@ -1,7 +1,8 @@
 # ladderflow's default ladder detector: two steps in one graph.
 #   Pass 1 (rough): the paper's candidate extraction (planes, drums, patches
 #     and noise removed), then registration.ladder_axis: a pose from each
-#     flat, upright, model-wide cluster standing on the floor.
+#     upright cluster shaped like a ladder, a pair of rails or (edge on) one
+#     rail, standing on the floor.
 #   Pass 2 (fine): a feedback edge places a box at the rough pose; the
 #     visible side of the model is fitted to the points inside it by
 #     point-to-plane ICP, snapped to the floor, and verified: `found` is
@@ -39,13 +40,13 @@ nodes:
     params: {tolerance_m: 0.05, max_thickness_m: 0.10, min_extent_m: 0.3}
   - id: patches
     type: filters.remove_small_patches
-    params: {tolerance_m: 0.05, min_extent_m: 0.8, min_points: 20}
+    params: {tolerance_m: 0.05, tolerance_per_m: 0.015, min_extent_m: 0.8, min_points: 20}
   - id: noise
     type: filters.remove_outliers
     params: {method: radius, radius_m: 0.05, min_neighbours: 3}
-  - id: hypotheses
+  - id: hypotheses               # whole ladders, rail pairs and lone rails (edge on); verification judges them
     type: registration.ladder_axis
-    params: {tolerance_m: 0.12, min_points: 20, max_lean_deg: 30}
+    params: {tolerance_m: 0.12, tolerance_per_m: 0.02, min_points: 20, max_lean_deg: 30, single_rails: true}
 
   # --- pass 2: fine, in a box at the rough pose ---
   - id: roi

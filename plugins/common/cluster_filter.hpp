@@ -18,10 +18,10 @@ struct ClusterFilterResult {
 
 // `remove(cluster, shape)` says whether a cluster goes.
 template <class Remove>
-ClusterFilterResult filter_clusters(const PointCloud& cloud, double tolerance_m, Remove remove) {
+ClusterFilterResult filter_clusters(const PointCloud& cloud, double tolerance_m, double tolerance_per_m, Remove remove) {
   ClusterFilterResult result;
   std::vector<int> kept;
-  for (const auto& cluster : euclidean_clusters(cloud, tolerance_m)) {
+  for (const auto& cluster : euclidean_clusters(cloud, tolerance_m, 1, tolerance_per_m)) {
     const PointShape shape = point_shape(cloud.points, cluster);
     if (remove(cluster, shape)) {
       ++result.removed;

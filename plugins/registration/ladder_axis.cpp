@@ -1,13 +1,25 @@
 // registration.ladder_axis: ladderflow's own global registration for a
 // ladder, from the shape of the candidate clusters under the priors a robot
-// has. A ladder is a flat cluster, much taller than wide, whose long axis
-// is within `max_lean_deg` of the sensor's up (gravity), as wide as the
-// model, and standing on the floor. Each cluster that fits gives a pose:
-// z along its long axis, y out of its flat face toward the sensor (which
-// settles the half-turn symmetry: the climbing face is taken to be the one
-// the robot sees), x across; the origin where the rail axis meets the
-// floor (`floor_z`, from filters.remove_planes), which settles the
-// one-rung-pitch sliding ambiguity that key-point matching leaves open.
+// has: the ladder's rails are within `max_lean_deg` of the sensor's up
+// (gravity) and it stands on the floor (`floor_z`, from
+// filters.remove_planes). Three kinds of cluster give hypotheses:
+//   - a whole ladder: flat, upright, as wide as the model. z along its long
+//     axis, y out of its flat face toward the sensor (which settles the
+//     half-turn symmetry: the climbing face is taken to be the one the
+//     robot sees), x across;
+//   - a pair of rails: two thin upright clusters, parallel, as far apart as
+//     the model's rails (how a ladder seen at a slant, its rungs thin
+//     against the rails, falls apart into clusters). x from one rail to the
+//     other;
+//   - one rail (`single_rails`): a ladder seen edge on shows little more
+//     than its near rail; x is taken along the line of sight, the other rail
+//     hidden behind it, and a lean, when there is one, says which way the
+//     face looks. A thin upright post looks the same, so this is for scenes
+//     where verification can tell them apart, and off by default.
+// The origin is put where the rail axis meets the floor, which settles the
+// one-rung-pitch sliding ambiguity key-point matching leaves open; a cluster
+// whose foot is hidden behind clutter still stands on the floor, but one
+// reaching higher than the model could from the floor is refused.
 // Each hypothesis is scored by its shape and by the share of the model's
 // visible side that candidate points confirm; the best is refined by
 // registration.icp_cloud and judged by verification.model_coverage.
@@ -19,6 +31,7 @@
 //           planes.floor_z_m -> hypotheses.floor_z]
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <pcl/kdtree/kdtree_flann.h>
 
@@ -30,13 +43,86 @@
 namespace ladderflow {
 namespace {
 
+// What the hypotheses need to know of the model, read from its points.
+struct LadderSize {
+  double width = 0, depth = 0, height = 0;
+  double rail_spacing = 0;  // centre to centre
+};
+
+LadderSize ladder_size(const PointCloud& model) {
+  LadderSize size;
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+  for (const auto& p : model.points) lo = lo.cwiseMin(p.cast<double>()), hi = hi.cwiseMax(p.cast<double>());
+  size.width = hi.x() - lo.x();
+  size.depth = hi.y() - lo.y();
+  size.height = hi.z();
+  // The rails are the outer tenth of the width on either side.
+  std::vector<double> outer;
+  for (const auto& p : model.points)
+    if (std::abs(p.x()) > 0.4 * size.width) outer.push_back(std::abs(p.x()));
+  if (outer.empty()) return size.rail_spacing = size.width, size;
+  std::nth_element(outer.begin(), outer.begin() + static_cast<long>(outer.size() / 2), outer.end());
+  size.rail_spacing = 2 * outer[outer.size() / 2];
+  return size;
+}
+
+// An upright cluster: its long axis, and where its points reach along it
+// and across it.
+struct Upright {
+  const PointCloud* cloud = nullptr;
+  std::vector<int> indices;
+  PointShape shape;
+  Eigen::Vector3d up, across;
+  double bottom = 0, top = 0;      // along `up`, from the centroid (robust quantiles)
+  double left = 0, right = 0;      // along `across`
+  double height() const { return top - bottom; }
+  double width() const { return right - left; }
+};
+
+double quantile(std::vector<double>& v, double f) {
+  const auto k = static_cast<std::size_t>(f * static_cast<double>(v.size() - 1));
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
+  return v[k];
+}
+
+std::optional<Upright> upright_cluster(const PointCloud& cloud, std::vector<int> indices, double max_lean) {
+  Upright u;
+  u.cloud = &cloud;
+  u.shape = point_shape(cloud.points, indices);
+  u.up = u.shape.axes.col(0);
+  if (u.up.z() < 0) u.up = -u.up;
+  if (std::acos(std::clamp(u.up.z(), -1.0, 1.0)) > max_lean) return std::nullopt;
+  u.across = (u.shape.axes.col(1) - u.shape.axes.col(1).dot(u.up) * u.up).normalized();
+  std::vector<double> along, across;
+  for (int i : indices) {
+    const Eigen::Vector3d d = cloud.points[i].cast<double>() - u.shape.centroid;
+    along.push_back(d.dot(u.up));
+    across.push_back(d.dot(u.across));
+  }
+  u.bottom = quantile(along, 0.005);
+  u.top = quantile(along, 0.995);
+  u.left = quantile(across, 0.01);
+  u.right = quantile(across, 0.99);
+  u.indices = std::move(indices);
+  return u;
+}
+
+Eigen::Matrix4d frame(const Eigen::Vector3d& x, const Eigen::Vector3d& up, const Eigen::Vector3d& origin) {
+  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+  T.block<3, 1>(0, 0) = x;
+  T.block<3, 1>(0, 1) = up.cross(x);
+  T.block<3, 1>(0, 2) = up;
+  T.block<3, 1>(0, 3) = origin;
+  return T;
+}
+
 class LadderAxis : public Node {
  public:
   static Contract contract() {
     Contract c("registration.ladder_axis",
-               "Ladder pose hypotheses from flat, upright, model-wide clusters standing on the floor.");
+               "Ladder pose hypotheses from upright clusters (a whole ladder, or its rails) standing on the floor.");
     c.input("candidates", PortType::Cloud, "candidate points (planes, drums and noise removed)");
-    c.input("model", PortType::Model, "the ladder model (its width, depth and height are read from its points)");
+    c.input("model", PortType::Model, "the ladder model (its width, depth, height and rail spacing are read from its points)");
     c.optional_input("floor_z", PortType::Scalar, "floor height in the sensor frame (NaN: unknown)");
     c.optional_input("planar", PortType::Cloud,
                      "more candidates, clustered on their own: the points of the planes plane removal kept "
@@ -44,39 +130,50 @@ class LadderAxis : public Node {
     c.output("pose", PortType::Pose, "T_sensor_model of the best hypothesis (identity if none)");
     c.output("score", PortType::Scalar, "its score: shape, times the share of the visible model the candidates confirm");
     c.output("found", PortType::Boolean, "whether any cluster fits");
-    c.output("hypotheses", PortType::Integer, "clusters that fit");
+    c.output("hypotheses", PortType::Integer, "hypotheses made");
     c.real("tolerance_m", 0.06, "Euclidean cluster distance").range(0.001, 10).with_unit("m");
+    c.real("tolerance_per_m", 0, "... widened to this much per metre of range, where scan lines thin out (0: fixed)")
+        .range(0, 1).with_unit("m/m");
     c.integer("min_points", 40, "smallest cluster considered").range(3, 1e9);
     c.real("max_lean_deg", 30, "largest angle between the ladder's long axis and up (gravity prior)").range(0, 90).with_unit("deg");
-    c.real("width_tolerance", 0.35, "relative difference allowed between cluster and model width").range(0, 10);
-    c.real("min_height_fraction", 0.3, "the cluster must be at least this share of the model's height").range(0, 10);
-    c.real("max_floor_gap_m", 0.6, "the cluster's foot may be at most this far above the floor").range(0, 100).with_unit("m");
+    c.real("width_tolerance", 0.35, "relative difference allowed between a cluster's (or a rail pair's) width and the model's").range(0, 10);
+    c.real("min_height_fraction", 0.3, "a cluster must be at least this share of the model's height").range(0, 10);
+    c.real("max_overreach_m", 0.6, "standing on the floor, a cluster may reach at most this far above the model's top").range(0, 100).with_unit("m");
+    c.real("max_rail_angle_deg", 10, "largest angle between the two rails of a pair").range(0, 90).with_unit("deg");
+    c.boolean("single_rails", false, "also make a hypothesis from each lone rail-thin upright cluster (ladders seen edge on)");
     return c;
   }
 
   void configure(const Params& p) override {
     tolerance_ = p.real("tolerance_m");
-    min_points_ = static_cast<std::size_t>(p.integer("min_points"));
+    tolerance_per_m_ = p.real("tolerance_per_m");
+    min_points_ = static_cast<int>(p.integer("min_points"));
     max_lean_ = p.real("max_lean_deg") * M_PI / 180.0;
     width_tolerance_ = p.real("width_tolerance");
     min_height_fraction_ = p.real("min_height_fraction");
-    max_floor_gap_ = p.real("max_floor_gap_m");
+    max_overreach_ = p.real("max_overreach_m");
+    max_rail_angle_ = p.real("max_rail_angle_deg") * M_PI / 180.0;
+    single_rails_ = p.boolean("single_rails");
   }
 
   void process(ProcessContext& context) override {
     const auto& cloud = context.input<PointCloud>("candidates");
     const auto& model = context.input<Model>("model");
-    double floor_z = context.has_input("floor_z") ? context.input<double>("floor_z") : std::nan("");
-    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
-    for (const auto& p : model.cloud.points) lo = lo.cwiseMin(p.cast<double>()), hi = hi.cwiseMax(p.cast<double>());
-    const double model_width = hi.x() - lo.x(), model_depth = hi.y() - lo.y(), model_height = hi.z();
+    const double floor_z = context.has_input("floor_z") ? context.input<double>("floor_z") : std::nan("");
+    const PointCloud* planar = context.has_input("planar") ? &context.input<PointCloud>("planar") : nullptr;
+    const LadderSize size = ladder_size(model.cloud);
 
-    // Every candidate point, for confirming the posed model.
-    PointCloud evidence = cloud;
-    if (context.has_input("planar")) {
-      const auto& planar = context.input<PointCloud>("planar");
-      evidence.points.insert(evidence.points.end(), planar.points.begin(), planar.points.end());
+    std::vector<Upright> uprights;
+    for (const PointCloud* source : {&cloud, planar}) {
+      if (!source) continue;
+      for (auto& c : euclidean_clusters(*source, tolerance_, min_points_, tolerance_per_m_))
+        if (auto u = upright_cluster(*source, std::move(c), max_lean_); u && u->height() >= min_height_fraction_ * size.height)
+          uprights.push_back(std::move(*u));
     }
+
+    // Every candidate point, for confirming a posed model.
+    PointCloud evidence = cloud;
+    if (planar) evidence.points.insert(evidence.points.end(), planar->points.begin(), planar->points.end());
     pcl::KdTreeFLANN<pcl::PointXYZ> tree;
     if (evidence.size()) tree.setInputCloud(pcl_bridge::to_pcl(evidence));
     const auto confirmed_share = [&](const Eigen::Matrix4d& T) {
@@ -94,79 +191,101 @@ class LadderAxis : public Node {
 
     Pose best_pose;
     double best_score = 0;
-    std::int64_t fits = 0;
-    std::vector<std::pair<const PointCloud*, std::vector<int>>> clusters;
-    for (auto& c : euclidean_clusters(cloud, tolerance_, static_cast<int>(min_points_))) clusters.emplace_back(&cloud, std::move(c));
-    if (context.has_input("planar")) {
-      const auto& planar = context.input<PointCloud>("planar");
-      for (auto& c : euclidean_clusters(planar, tolerance_, static_cast<int>(min_points_))) clusters.emplace_back(&planar, std::move(c));
-    }
-    for (const auto& [source, cluster] : clusters) {
-      const PointCloud& cloud = *source;
-      const PointShape shape = point_shape(cloud.points, cluster);
-      Eigen::Vector3d up = shape.axes.col(0);
-      if (up.z() < 0) up = -up;
-      const double lean = std::acos(std::clamp(up.z(), -1.0, 1.0));
-      if (lean > max_lean_) continue;
-      // y: out of the flat face, toward the sensor (the origin).
-      Eigen::Vector3d y = shape.axes.col(2);
-      y = (y - y.dot(up) * up).normalized();
-      if (y.dot(-shape.centroid) < 0) y = -y;
-      const Eigen::Vector3d x = y.cross(up);
-      // Robust extents across (x) and along (z) the ladder.
-      std::vector<double> across, along;
-      for (int i : cluster) {
-        const Eigen::Vector3d d = cloud.points[i].cast<double>() - shape.centroid;
-        across.push_back(d.dot(x));
-        along.push_back(d.dot(up));
-      }
-      std::sort(across.begin(), across.end());
-      std::sort(along.begin(), along.end());
-      const auto q = [](const std::vector<double>& v, double f) { return v[static_cast<std::size_t>(f * (v.size() - 1))]; };
-      const double width = q(across, 0.99) - q(across, 0.01);
-      const double height = q(along, 0.995) - q(along, 0.005);
-      if (std::abs(width - model_width) > width_tolerance_ * model_width) continue;
-      if (height < min_height_fraction_ * model_height) continue;
-      Eigen::Vector3d origin = shape.centroid + 0.5 * (q(across, 0.99) + q(across, 0.01)) * x;
-      // The face seen is the front; the model's origin is mid-depth.
-      origin -= 0.5 * model_depth * y;
-      double foot_gap = 0;
+    std::int64_t made = 0;
+    // `axis_point` is on the ladder's middle line; the points seen reach
+    // from `low` to `high` along `up` from it.
+    const auto consider = [&](Eigen::Vector3d x, const Eigen::Vector3d& up, const Eigen::Vector3d& axis_point, double low,
+                              double high, double shape_score) {
+      double foot = low;
       if (std::isfinite(floor_z)) {
-        const Eigen::Vector3d bottom = origin + q(along, 0.005) * up;
-        foot_gap = bottom.z() - floor_z;
-        if (foot_gap > max_floor_gap_) continue;
-        // Slide along the rails until the foot touches the floor.
-        origin += ((floor_z - origin.z()) / up.z()) * up;
-      } else {
-        origin += q(along, 0.005) * up;
+        foot = (floor_z - axis_point.z()) / up.z();
+        if (high - foot > size.height + max_overreach_) return;  // taller than the ladder standing on the floor
       }
-      ++fits;
-      // Flatter, closer in width, taller (up to the model) and nearer the
-      // floor is more ladder-like.
-      Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
-      T.block<3, 1>(0, 0) = x;
-      T.block<3, 1>(0, 1) = y;
-      T.block<3, 1>(0, 2) = up;
-      T.block<3, 1>(0, 3) = origin;
-      const double shape_score = std::exp(-std::abs(width - model_width) / (0.1 * model_width)) *
-                                 std::min(1.0, height / model_height) * std::exp(-std::max(0.0, foot_gap) / 0.2) *
-                                 std::min(1.0, 0.05 / std::max(1e-3, robust_thickness(cloud.points, cluster, shape)));
+      if (up.cross(x).dot(-axis_point) < 0) x = -x;  // the climbing face toward the sensor
+      const Eigen::Matrix4d T = frame(x, up, axis_point + foot * up);
+      ++made;
       const double score = shape_score * (0.1 + confirmed_share(T));
-      if (score > best_score) {
-        best_score = score;
-        best_pose.matrix = T;
+      if (score > best_score) best_score = score, best_pose.matrix = T;
+    };
+    const auto height_score = [&](double height) { return std::min(1.0, height / size.height); };
+
+    // A whole ladder: as wide as the model, thin across its face.
+    std::vector<const Upright*> rails;
+    for (const auto& u : uprights) {
+      if (u.width() <= 0.5 * size.width) {
+        rails.push_back(&u);
+        continue;
       }
+      if (std::abs(u.width() - size.width) > width_tolerance_ * size.width) continue;
+      Eigen::Vector3d y = u.up.cross(u.across);
+      if (y.dot(-u.shape.centroid) < 0) y = -y;
+      // The face seen is the front; the model's origin is mid-depth.
+      const Eigen::Vector3d axis_point =
+          u.shape.centroid + 0.5 * (u.left + u.right) * u.across - 0.5 * size.depth * y;
+      const double shape_score = std::exp(-std::abs(u.width() - size.width) / (0.1 * size.width)) * height_score(u.height()) *
+                                 std::min(1.0, 0.05 / std::max(1e-3, robust_thickness(u.cloud->points, u.indices, u.shape)));
+      consider(u.across, u.up, axis_point, u.bottom, u.top, shape_score);
     }
-    context.note(std::to_string(fits) + " cluster(s) fit a ladder");
+
+    // Two rails: parallel, upright, side by side at the model's spacing.
+    std::vector<char> paired(rails.size(), 0);
+    for (std::size_t i = 0; i < rails.size(); ++i)
+      for (std::size_t j = i + 1; j < rails.size(); ++j) {
+        const Upright &a = *rails[i], &b = *rails[j];
+        if (std::acos(std::clamp(a.up.dot(b.up), -1.0, 1.0)) > max_rail_angle_) continue;
+        const Eigen::Vector3d up = (a.up + b.up).normalized();
+        const Eigen::Vector3d ca = a.shape.centroid + 0.5 * (a.left + a.right) * a.across;
+        const Eigen::Vector3d cb = b.shape.centroid + 0.5 * (b.left + b.right) * b.across;
+        Eigen::Vector3d between = cb - ca;
+        const double shift = between.dot(up);
+        between -= shift * up;
+        const double spacing = between.norm();
+        if (std::abs(spacing - size.rail_spacing) > width_tolerance_ * size.rail_spacing) continue;
+        // Side by side, not one above the other.
+        const double overlap = std::min(a.top, shift + b.top) - std::max(a.bottom, shift + b.bottom);
+        if (overlap < 0.25 * std::min(a.height(), b.height())) continue;
+        paired[i] = paired[j] = 1;
+        const Eigen::Vector3d x = between / spacing;
+        Eigen::Vector3d y = up.cross(x);
+        if (y.dot(-ca) < 0) y = -y;
+        const Eigen::Vector3d axis_point = ca + 0.5 * between - 0.25 * size.depth * y;
+        const double shape_score = std::exp(-std::abs(spacing - size.rail_spacing) / (0.1 * size.rail_spacing)) *
+                                   height_score(std::max(a.height(), b.height()));
+        consider(x, up, axis_point, std::min(a.bottom, shift + b.bottom), std::max(a.top, shift + b.top), shape_score);
+      }
+
+    // One rail, edge on: the other is behind it, along the line of sight.
+    if (single_rails_)
+      for (std::size_t i = 0; i < rails.size(); ++i) {
+        if (paired[i]) continue;
+        const Upright& r = *rails[i];
+        const Eigen::Vector3d centre = r.shape.centroid + 0.5 * (r.left + r.right) * r.across;
+        Eigen::Vector3d x = centre - centre.dot(r.up) * r.up;
+        if (x.norm() < 1e-6) continue;
+        x.normalize();
+        const Eigen::Vector3d axis_point = centre + 0.5 * size.rail_spacing * x;
+        // A leaning ladder's rails tilt back, away from its face.
+        const Eigen::Vector3d tilt(r.up.x(), r.up.y(), 0);
+        if (tilt.norm() > std::sin(3 * M_PI / 180)) {
+          Eigen::Vector3d y = (-tilt).normalized();
+          y = (y - y.dot(r.up) * r.up).normalized();
+          x = y.cross(r.up);
+        }
+        consider(x, r.up, axis_point, r.bottom, r.top, 0.3 * height_score(r.height()));
+      }
+
+    context.note(std::to_string(made) + " hypotheses from " + std::to_string(uprights.size()) + " upright cluster(s)");
     context.output("pose", best_pose);
     context.output("score", best_score);
-    context.output("found", fits > 0);
-    context.output("hypotheses", fits);
+    context.output("found", made > 0);
+    context.output("hypotheses", made);
   }
 
  private:
-  double tolerance_ = 0.06, max_lean_ = 0.5, width_tolerance_ = 0.35, min_height_fraction_ = 0.3, max_floor_gap_ = 0.6;
-  std::size_t min_points_ = 40;
+  double tolerance_ = 0.06, tolerance_per_m_ = 0, max_lean_ = 0.5, width_tolerance_ = 0.35, min_height_fraction_ = 0.3;
+  double max_overreach_ = 0.6, max_rail_angle_ = 0.17;
+  int min_points_ = 40;
+  bool single_rails_ = false;
 };
 
 }  // namespace

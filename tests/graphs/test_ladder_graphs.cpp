@@ -110,6 +110,27 @@ objects:
   EXPECT_FALSE(outcome.reason.empty());
 }
 
+// Edge on, a ladder shows one rail: upright posts and pipes are what a lone
+// rail hypothesis could mistake for it, and verification must refuse them.
+TEST(LadderGraph, SaysFoundFalseForUprightPosts) {
+  const sim::Scene scene = sim::parse_scene(R"(name: posts
+seed: 4
+room: {x_m: [-2.5, 6.5], y_m: [-3, 3]}
+objects:
+  - {type: pipe, from_m: [2.0, 0.1, 0.0], to_m: [2.0, 0.1, 3.0], radius_m: 0.03}
+  - {type: pipe, from_m: [3.5, -1.1, 0.0], to_m: [3.6, -1.1, 2.8], radius_m: 0.025}
+  - {type: box, center_m: [4.5, 1.5, 1.5], size_m: [0.05, 0.05, 3.0], yaw_deg: 31}
+  - {type: box, center_m: [5.0, -0.5, 1.0], size_m: [0.05, 0.1, 2.0], yaw_deg: 11}
+)",
+                                            "posts.yaml");
+  const std::string dir = test::temporary_dir("graph_posts");
+  Params write;
+  write.set("path", dir + "/scan.pcd");
+  run_single_node(test::registry(), "io.write_cloud", write, {{"in", Value::of(sim::simulate_scan(scene).cloud)}});
+  const RunOutcome outcome = run_ladder_graph(dir + "/scan.pcd", 2);
+  EXPECT_FALSE(outcome.found) << outcome.reason;
+}
+
 TEST(LadderGraph, SamePoseBitForBitForEveryThreadCount) {
   const std::string scan = test::source_dir() + "/data/scans/pattern1.pcd";
   const RunOutcome one = run_ladder_graph(scan, 1), two = run_ladder_graph(scan, 2), four = run_ladder_graph(scan, 4);
@@ -156,7 +177,7 @@ ladders:
 // A small subset of the random benchmark set (random-scenes --seed 1,
 // scenes 0 to 13; docs/results.md has the whole set): clutter, lean, noise
 // and distance vary, scene 13 has no ladder. The bound is looser than the
-// whole set's 69.9%: at least 9 of the 13 ladders, and never a wrong pose
+// whole set's rate: at least 11 of the 13 ladders, and never a wrong pose
 // reported as found.
 TEST(LadderGraph, RandomBenchmarkSubset) {
   sim::RandomSceneOptions options;
@@ -187,6 +208,6 @@ TEST(LadderGraph, RandomBenchmarkSubset) {
     wrong_found += found && !right;
   }
   EXPECT_EQ(ladders, 13);
-  EXPECT_GE(successes, 9);
+  EXPECT_GE(successes, 11);
   EXPECT_EQ(wrong_found, 0);
 }

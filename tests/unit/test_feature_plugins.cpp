@@ -145,14 +145,14 @@ TEST(ReadModel, ReadsPlyAndObjMeshesAndPointClouds) {
   Params params;
   params.set("path", dir + "/l.ply");
   params.set("points", std::int64_t{2000});
-  const auto& mesh_model = run("io.read_model", params, {}).at("model").get<Model>();
+  const Model mesh_model = run("io.read_model", params, {}).at("model").get<Model>();
   float top = 0;
   for (const auto& p : mesh_model.cloud.points) top = std::max(top, p.z());
   EXPECT_NEAR(top, 2.0f, 0.01f);
   // The same ladder as OBJ.
   ASSERT_EQ(test::run_cli("ladder-model " + dir + "/l.obj --height-m 2").status, 0);
   params.set("path", dir + "/l.obj");
-  const auto& obj_model = run("io.read_model", params, {}).at("model").get<Model>();
+  const Model obj_model = run("io.read_model", params, {}).at("model").get<Model>();
   ASSERT_EQ(obj_model.cloud.size(), 2000u);
   float obj_top = 0;
   for (const auto& p : obj_model.cloud.points) obj_top = std::max(obj_top, p.z());
@@ -165,7 +165,7 @@ TEST(ReadModel, ReadsPlyAndObjMeshesAndPointClouds) {
   for (const auto& p : mesh_model.cloud.points) bare.points.push_back(p);
   run_single_node(test::registry(), "io.write_cloud", write, {{"in", Value::of(bare)}});
   params.set("path", dir + "/points.pcd");
-  const auto& cloud_model = run("io.read_model", params, {}).at("model").get<Model>();
+  const Model cloud_model = run("io.read_model", params, {}).at("model").get<Model>();
   EXPECT_EQ(cloud_model.cloud.size(), 2000u);
   EXPECT_TRUE(cloud_model.cloud.has_normals());
 }

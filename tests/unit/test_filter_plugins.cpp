@@ -122,6 +122,27 @@ TEST(RemoveSmallPatches, RemovesABoxFaceAndKeepsTheLadder) {
   EXPECT_EQ(out.at("out").get<PointCloud>().size(), ladder);
 }
 
+TEST(RemoveSmallPatches, RangeAdaptiveToleranceKeepsAFarLadderWhole) {
+  // A 1.5 m strip 5.5 m away sampled as a line scanner does there: 6 cm
+  // between scan lines. A fixed 5 cm tolerance breaks it into rows that are
+  // each too short and removes it all; 1.5 cm per metre (8 cm at 5.5 m)
+  // keeps it, and still breaks a nearby strip with the same gaps.
+  PointCloud cloud;
+  for (double z = 0; z < 1.5; z += 0.06)
+    for (double y = -0.25; y <= 0.25; y += 0.02) cloud.points.emplace_back(5.5, y, z);
+  const std::size_t far = cloud.size();
+  for (double z = 0; z < 1.5; z += 0.06)
+    for (double y = -0.25; y <= 0.25; y += 0.02) cloud.points.emplace_back(1.0, y + 2, z);
+  Params fixed;
+  fixed.set("min_extent_m", 1.0);
+  EXPECT_EQ(run("filters.remove_small_patches", fixed, cloud).at("out").get<PointCloud>().size(), 0u);
+  Params adaptive = fixed;
+  adaptive.set("tolerance_per_m", 0.015);
+  const PointCloud kept = run("filters.remove_small_patches", adaptive, cloud).at("out").get<PointCloud>();
+  ASSERT_EQ(kept.size(), far);
+  for (const auto& p : kept.points) EXPECT_FLOAT_EQ(p.x(), 5.5f);
+}
+
 TEST(RemoveOutliers, RemovesIsolatedPointsBothWays) {
   PointCloud cloud;
   const std::size_t ladder = add_ladder_front(cloud);
@@ -129,7 +150,7 @@ TEST(RemoveOutliers, RemovesIsolatedPointsBothWays) {
   for (const char* method : {"statistical", "radius"}) {
     Params params;
     params.set("method", std::string(method));
-    const auto& kept = run("filters.remove_outliers", params, cloud).at("out").get<PointCloud>();
+    const PointCloud kept = run("filters.remove_outliers", params, cloud).at("out").get<PointCloud>();
     EXPECT_GE(count_near_x(kept, 2.0, 0.01), count_near_x(cloud, 2.0, 0.01) * 99 / 100) << method;  // the ladder stays
     EXPECT_LE(kept.size(), ladder) << method;                                                      // the strays go
   }

@@ -68,6 +68,75 @@ TEST(LadderAxis, RejectsClustersOfTheWrongWidth) {
   EXPECT_FALSE(out.at("found").get<bool>());
 }
 
+// Only the model's rails, as a slanted view shows them when the rungs are
+// too thin against the rails to join them into one cluster.
+PointCloud rails_only(const Model& model, const Eigen::Matrix4d& T, double rail_inner_x) {
+  PointCloud scan = visible_scan(model, T), rails;
+  const Eigen::Matrix4d to_model = T.inverse();
+  for (const auto& p : scan.points)
+    if (std::abs((to_model * p.cast<double>().homogeneous()).x()) > rail_inner_x) rails.points.push_back(p);
+  return rails;
+}
+
+TEST(LadderAxis, PairsTwoRailsIntoALadder) {
+  const Model model = ladder_model();
+  Eigen::Matrix4d truth = facing_pose(3.0, -0.5, 130, -1.2);  // 40 deg from face on
+  truth.topLeftCorner<3, 3>() = truth.topLeftCorner<3, 3>() * Eigen::AngleAxisd(-0.2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const PointCloud rails = rails_only(model, truth, 0.2);
+  Params params;
+  params.set("tolerance_m", 0.08);
+  const auto out = run("registration.ladder_axis", params,
+                       {{"candidates", Value::of(rails)}, {"model", Value::of(model)}, {"floor_z", Value::of(-1.2)}});
+  ASSERT_TRUE(out.at("found").get<bool>());
+  const Eigen::Matrix4d pose = out.at("pose").get<Pose>().matrix;
+  EXPECT_LT((pose.topRightCorner<3, 1>() - truth.topRightCorner<3, 1>()).norm(), 0.05);
+  EXPECT_GT((pose.block<3, 1>(0, 2).dot(truth.block<3, 1>(0, 2))), std::cos(2 * M_PI / 180));  // leaning like the truth
+  // Modulo the half turn, the rungs' direction matches.
+  EXPECT_GT(std::abs(pose.block<3, 1>(0, 0).dot(truth.block<3, 1>(0, 0))), std::cos(5 * M_PI / 180));
+}
+
+TEST(LadderAxis, StandsALadderWhoseFootIsHiddenOnTheFloor) {
+  const Model model = ladder_model();
+  const Eigen::Matrix4d truth = facing_pose(2.5, 0.3, 90, -1.2);
+  PointCloud upper;  // a box hides the lowest 1.2 m
+  for (const auto& p : visible_scan(model, truth).points)
+    if (p.z() > 0.0) upper.points.push_back(p);
+  Params params;
+  const auto out = run("registration.ladder_axis", params,
+                       {{"candidates", Value::of(upper)}, {"model", Value::of(model)}, {"floor_z", Value::of(-1.2)}});
+  ASSERT_TRUE(out.at("found").get<bool>());
+  EXPECT_LT((out.at("pose").get<Pose>().matrix.topRightCorner<3, 1>() - truth.topRightCorner<3, 1>()).norm(), 0.05);
+  // Lifted 1 m, the same points reach higher than the ladder could: no hypothesis.
+  PointCloud lifted = upper;
+  for (auto& p : lifted.points) p.z() += 1.0f;
+  EXPECT_FALSE(run("registration.ladder_axis", params,
+                   {{"candidates", Value::of(lifted)}, {"model", Value::of(model)}, {"floor_z", Value::of(-1.2)}})
+                   .at("found")
+                   .get<bool>());
+}
+
+TEST(LadderAxis, ALoneRailIsAHypothesisOnlyWhenAskedFor) {
+  const Model model = ladder_model();
+  // Edge on, leaning: the sensor looks along the rungs and sees the near rail.
+  Eigen::Matrix4d truth = facing_pose(3.0, 0.0, 0, -1.2);
+  truth.topLeftCorner<3, 3>() = truth.topLeftCorner<3, 3>() * Eigen::AngleAxisd(-0.25, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  truth.topRightCorner<3, 1>() = Eigen::Vector3d(3.0 + 0.24, 0.0, -1.2);
+  PointCloud near_rail;
+  const Eigen::Matrix4d to_model = truth.inverse();
+  for (const auto& p : visible_scan(model, truth).points)
+    if ((to_model * p.cast<double>().homogeneous()).x() < -0.2) near_rail.points.push_back(p);
+  ASSERT_GT(near_rail.size(), 50u);
+  std::map<std::string, Value> inputs{{"candidates", Value::of(near_rail)}, {"model", Value::of(model)}, {"floor_z", Value::of(-1.2)}};
+  Params params;
+  EXPECT_FALSE(run("registration.ladder_axis", params, inputs).at("found").get<bool>());
+  params.set("single_rails", true);
+  const auto out = run("registration.ladder_axis", params, inputs);
+  ASSERT_TRUE(out.at("found").get<bool>());
+  const Eigen::Matrix4d pose = out.at("pose").get<Pose>().matrix;
+  EXPECT_LT((pose.topRightCorner<3, 1>() - truth.topRightCorner<3, 1>()).norm(), 0.06);
+  EXPECT_GT(std::abs(pose.block<3, 1>(0, 1).dot(truth.block<3, 1>(0, 1))), std::cos(5 * M_PI / 180));  // the lean says which way it faces
+}
+
 TEST(IcpCloud, RefinesAnOffsetStartAndSnapsToTheFloor) {
   const Model model = ladder_model(8000);
   const Eigen::Matrix4d truth = facing_pose(2.0, -0.2, 100, -1.1);
