@@ -29,12 +29,12 @@ nodes:
   - id: search_volume            # 0.3 to 8.3 m ahead, 12 m wide, floor to 4 m above the sensor
     type: filters.crop_box
     params: {center_m: [4.3, 0.0, 0.5], size_m: [8.0, 12.0, 7.0]}
-  - id: downsample
+  - id: downsample               # 3 cm: enough for a rough pose, and every stage after it is cheaper
     type: filters.voxel_grid
-    params: {leaf_m: 0.02}
+    params: {leaf_m: 0.03}
   - id: planes
     type: filters.remove_planes
-    params: {distance_m: 0.02, min_area_m2: 1.5, max_kept_planes: 3, max_fit_points: 6000, noise_adaptive: true, seed: "${seed}"}
+    params: {distance_m: 0.02, min_area_m2: 1.5, max_kept_planes: 3, max_fit_points: 4000, max_iterations: 150, cell_m: 0.03, noise_adaptive: true, seed: "${seed}"}
   - id: nonplanar
     type: filters.remove_large_clusters
     params: {tolerance_m: 0.05, max_thickness_m: 0.10, min_extent_m: 0.3}
@@ -44,6 +44,9 @@ nodes:
   - id: noise
     type: filters.remove_outliers
     params: {method: radius, radius_m: 0.05, min_neighbours: 3}
+  - id: planar_downsample        # the kept planes are dense; hypotheses need their shape, not every point
+    type: filters.voxel_grid
+    params: {leaf_m: 0.04}
   - id: hypotheses               # whole ladders, rail pairs and lone rails (edge on); verification judges them
     type: registration.ladder_axis
     params: {tolerance_m: 0.12, tolerance_per_m: 0.02, min_points: 20, max_lean_deg: 30, single_rails: true}
@@ -60,7 +63,7 @@ nodes:
     type: filters.crop_box
   - id: fine_downsample
     type: filters.voxel_grid
-    params: {leaf_m: 0.01}
+    params: {leaf_m: 0.015}
   - id: fine_normals
     type: features.normals
     params: {radius_m: 0.03, viewpoint_m: [0, 0, 0]}
@@ -68,7 +71,7 @@ nodes:
     type: geometry.select_pose
   - id: refine
     type: registration.icp_cloud
-    params: {distances_m: [0.08, 0.04, 0.02], iterations: 5}
+    params: {distances_m: [0.08, 0.04, 0.02], iterations: 5, max_source_points: 1000}
   - id: describe                 # rungs, pitch, width, lean, foot, face normal: for the climbing planner
     type: geometry.ladder_description
   - id: verify
@@ -86,7 +89,8 @@ edges:
   - noise.out -> hypotheses.candidates
   - model.model -> hypotheses.model
   - planes.floor_z_m -> hypotheses.floor_z
-  - planes.kept_planes -> hypotheses.planar
+  - planes.kept_planes -> planar_downsample.in
+  - planar_downsample.out -> hypotheses.planar
   - scan.out -> fine_crop.in
   - roi.box -> fine_crop.box
   - fine_crop.out -> fine_downsample.in

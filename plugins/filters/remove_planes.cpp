@@ -20,7 +20,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <limits>
-#include <set>
 
 #include "../common/cloud_ops.hpp"
 #include "../common/pcl_conversions.hpp"
@@ -187,12 +186,15 @@ class RemovePlanes : public Node {
     const Eigen::Vector3d u = normal.unitOrthogonal(), v = normal.cross(u);
     std::vector<Eigen::Vector2d> flat;
     flat.reserve(indices.size());
-    std::set<std::pair<long, long>> cells;
+    std::vector<std::pair<long, long>> cells;  // sorted and made unique below: a std::set costs a node per point
+    cells.reserve(indices.size());
     for (int i : indices) {
       const Eigen::Vector3d p = cloud.points[i].cast<double>();
       flat.emplace_back(p.dot(u), p.dot(v));
-      cells.emplace(static_cast<long>(std::floor(flat.back().x() / cell_)), static_cast<long>(std::floor(flat.back().y() / cell_)));
+      cells.emplace_back(static_cast<long>(std::floor(flat.back().x() / cell_)), static_cast<long>(std::floor(flat.back().y() / cell_)));
     }
+    std::sort(cells.begin(), cells.end());
+    cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
     // The smallest bounding rectangle over orientations 2 deg apart: a
     // square floor patch must not look half empty because it is seen
     // askew (principal axes of a square are arbitrary).

@@ -31,6 +31,10 @@ class IcpCloud : public Node {
     c.output("converged", PortType::Boolean, "whether the last stage converged");
     c.reals("distances_m", {0.08, 0.04, 0.02}, "correspondence distance of each stage, largest first").range(1e-4, 10).with_unit("m");
     c.integer("iterations", 15, "ICP iterations per stage").range(1, 10000);
+    c.integer("max_source_points", 0,
+              "fit at most this many of the visible model points, every k-th (0: all): the cost of ICP is its "
+              "nearest-neighbour queries, and a thousand points pin six degrees of freedom as well as five thousand")
+        .range(0, 1e9);
     c.boolean("snap_to_floor", true, "slide the result along its z axis so its origin is on the floor");
     return c;
   }
@@ -40,6 +44,7 @@ class IcpCloud : public Node {
     if (distances_.empty()) throw std::invalid_argument("distances_m needs at least one distance");
     iterations_ = static_cast<int>(p.integer("iterations"));
     snap_ = p.boolean("snap_to_floor");
+    max_source_points_ = static_cast<std::size_t>(p.integer("max_source_points"));
   }
 
   void process(ProcessContext& context) override {
@@ -56,7 +61,10 @@ class IcpCloud : public Node {
         const PosedPoints visible = visible_model_points(model, pose);
         if (visible.points.size() < 10) break;
         auto source = pcl::make_shared<pcl::PointCloud<pcl::PointNormal>>();
-        for (std::size_t i = 0; i < visible.points.size(); ++i) {
+        // Every k-th point: a sampled mesh lists its points in random order, so a stride is a uniform subset.
+        const std::size_t stride =
+            max_source_points_ > 0 ? std::max<std::size_t>(1, (visible.points.size() + max_source_points_ - 1) / max_source_points_) : 1;
+        for (std::size_t i = 0; i < visible.points.size(); i += stride) {
           pcl::PointNormal s;
           s.getVector3fMap() = visible.points[i];
           s.getNormalVector3fMap() = visible.normals[i];
@@ -82,6 +90,10 @@ class IcpCloud : public Node {
       if (std::isfinite(floor_z) && std::abs(up.z()) > 0.5)
         pose.block<3, 1>(0, 3) += ((floor_z - pose(2, 3)) / up.z()) * up;
     }
+    // PCL's float arithmetic leaves the product of corrections a little off
+    // a rotation; a pose handed to a planner must be a rigid transform.
+    const Eigen::Quaterniond rotation(Eigen::Matrix3d(pose.topLeftCorner<3, 3>()));
+    pose.topLeftCorner<3, 3>() = rotation.normalized().toRotationMatrix();
     context.output("pose", Pose{pose});
     context.output("rms_m", rms);
     context.output("converged", converged);
@@ -91,6 +103,7 @@ class IcpCloud : public Node {
   std::vector<double> distances_;
   int iterations_ = 15;
   bool snap_ = true;
+  std::size_t max_source_points_ = 0;
 };
 
 }  // namespace

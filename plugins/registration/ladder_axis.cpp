@@ -176,17 +176,22 @@ class LadderAxis : public Node {
     if (planar) evidence.points.insert(evidence.points.end(), planar->points.begin(), planar->points.end());
     pcl::KdTreeFLANN<pcl::PointXYZ> tree;
     if (evidence.size()) tree.setInputCloud(pcl_bridge::to_pcl(evidence));
+    // A share, so a sample will do: 600 of the visible points (the model's
+    // points are in random order) put it within a few per cent, and every
+    // hypothesis costs one query per point.
     const auto confirmed_share = [&](const Eigen::Matrix4d& T) {
       const PosedPoints visible = visible_model_points(model.cloud, T);
       if (visible.points.empty() || evidence.size() == 0) return 0.0;
+      const std::size_t stride = std::max<std::size_t>(1, visible.points.size() / 600);
       pcl::Indices index(1);
       std::vector<float> squared(1);
-      std::size_t hits = 0;
-      for (const auto& p : visible.points) {
+      std::size_t hits = 0, tried = 0;
+      for (std::size_t i = 0; i < visible.points.size(); i += stride, ++tried) {
+        const auto& p = visible.points[i];
         const double r = std::max(0.04, 0.8 * p.norm() * 0.6 * M_PI / 180.0);
         hits += tree.nearestKSearch(pcl::PointXYZ(p.x(), p.y(), p.z()), 1, index, squared) > 0 && squared[0] <= r * r;
       }
-      return static_cast<double>(hits) / static_cast<double>(visible.points.size());
+      return static_cast<double>(hits) / static_cast<double>(tried);
     };
 
     Pose best_pose;
