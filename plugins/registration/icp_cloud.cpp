@@ -10,6 +10,7 @@
 //     type: registration.icp_cloud
 //     params: {distances_m: [0.08, 0.04, 0.02]}
 #include <pcl/registration/icp.h>
+#include <pcl/search/kdtree.h>
 
 #include "../common/pcl_conversions.hpp"
 #include "../common/visible_model.hpp"
@@ -35,6 +36,9 @@ class IcpCloud : public Node {
               "fit at most this many of the visible model points, every k-th (0: all): the cost of ICP is its "
               "nearest-neighbour queries, and a thousand points pin six degrees of freedom as well as five thousand")
         .range(0, 1e9);
+    c.boolean("keep_better", true,
+              "keep the starting pose when more of the visible model lies within the last distance of the scene there "
+              "than at the refined pose");
     c.boolean("snap_to_floor", true, "slide the result along its z axis so its origin is on the floor");
     return c;
   }
@@ -45,34 +49,55 @@ class IcpCloud : public Node {
     iterations_ = static_cast<int>(p.integer("iterations"));
     snap_ = p.boolean("snap_to_floor");
     max_source_points_ = static_cast<std::size_t>(p.integer("max_source_points"));
+    keep_better_ = p.boolean("keep_better");
   }
 
   void process(ProcessContext& context) override {
     const auto& model = context.input<PointCloud>("model");
     const auto& scene = context.input<PointCloud>("scene");
-    Eigen::Matrix4d pose = context.input<Pose>("initial").matrix;
+    const Eigen::Matrix4d initial = context.input<Pose>("initial").matrix;
+    Eigen::Matrix4d pose = initial;
     double rms = std::numeric_limits<double>::infinity();
     bool converged = false;
     const auto target = pcl_bridge::to_pcl_normals(scene);
+    // One k-d tree for every stage and for judging the result.
+    auto tree = pcl::make_shared<pcl::search::KdTree<pcl::PointNormal>>();
+    if (target->size() >= 10) tree->setInputCloud(target);
+    // The visible side for a pose, in the sensor frame, every k-th point: a
+    // sampled mesh lists its points in random order, so a stride is a
+    // uniform subset.
+    const auto source_at = [&](const Eigen::Matrix4d& T) {
+      const PosedPoints visible = visible_model_points(model, T);
+      auto source = pcl::make_shared<pcl::PointCloud<pcl::PointNormal>>();
+      const std::size_t stride =
+          max_source_points_ > 0 ? std::max<std::size_t>(1, (visible.points.size() + max_source_points_ - 1) / max_source_points_) : 1;
+      for (std::size_t i = 0; i < visible.points.size(); i += stride) {
+        pcl::PointNormal s;
+        s.getVector3fMap() = visible.points[i];
+        s.getNormalVector3fMap() = visible.normals[i];
+        source->push_back(s);
+      }
+      return source;
+    };
+    // Share of the visible side with a scene point within `distance`.
+    const auto inlier_share = [&](const Eigen::Matrix4d& T, double distance) {
+      const auto source = source_at(T);
+      if (source->empty()) return 0.0;
+      pcl::Indices index(1);
+      std::vector<float> squared(1);
+      std::size_t inliers = 0;
+      for (const auto& p : source->points) inliers += tree->nearestKSearch(p, 1, index, squared) > 0 && squared[0] <= distance * distance;
+      return static_cast<double>(inliers) / static_cast<double>(source->size());
+    };
     if (target->size() >= 10) {
       for (double distance : distances_) {
-        // The visible side for the current pose, in the sensor frame; ICP
-        // then finds the correction D with pose <- D * pose.
-        const PosedPoints visible = visible_model_points(model, pose);
-        if (visible.points.size() < 10) break;
-        auto source = pcl::make_shared<pcl::PointCloud<pcl::PointNormal>>();
-        // Every k-th point: a sampled mesh lists its points in random order, so a stride is a uniform subset.
-        const std::size_t stride =
-            max_source_points_ > 0 ? std::max<std::size_t>(1, (visible.points.size() + max_source_points_ - 1) / max_source_points_) : 1;
-        for (std::size_t i = 0; i < visible.points.size(); i += stride) {
-          pcl::PointNormal s;
-          s.getVector3fMap() = visible.points[i];
-          s.getNormalVector3fMap() = visible.normals[i];
-          source->push_back(s);
-        }
+        // ICP finds the correction D with pose <- D * pose.
+        const auto source = source_at(pose);
+        if (source->size() < 10) break;
         pcl::IterativeClosestPointWithNormals<pcl::PointNormal, pcl::PointNormal> icp;
         icp.setInputSource(source);
         icp.setInputTarget(target);
+        icp.setSearchMethodTarget(tree, true);
         icp.setMaxCorrespondenceDistance(distance);
         icp.setMaximumIterations(iterations_);
         icp.setTransformationEpsilon(1e-10);
@@ -82,6 +107,13 @@ class IcpCloud : public Node {
         if (!converged) break;
         pose = icp.getFinalTransformation().cast<double>() * pose;
         rms = std::sqrt(icp.getFitnessScore(distance));
+      }
+      // Where the points do not pin every direction (a ladder seen edge on
+      // shows a rail's side, which says little of its yaw), ICP can slide
+      // to a pose the scan supports less than the one it started from.
+      if (keep_better_ && inlier_share(initial, distances_.back()) > inlier_share(pose, distances_.back())) {
+        context.note("refinement fitted fewer points than its start: start kept");
+        pose = initial;
       }
     }
     if (snap_ && context.has_input("floor_z")) {
@@ -104,6 +136,7 @@ class IcpCloud : public Node {
   int iterations_ = 15;
   bool snap_ = true;
   std::size_t max_source_points_ = 0;
+  bool keep_better_ = true;
 };
 
 }  // namespace
