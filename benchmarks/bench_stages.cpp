@@ -56,9 +56,9 @@ struct Inputs {
     fine_scene = run("features.normals", params({{"radius_m", 0.03}}),
                      {{"in", run("filters.voxel_grid", params({{"leaf_m", 0.015}}), {{"in", box}}, "out")}}, "out");
   }
-  static Params plane_params() {
+  static Params plane_params(const std::string& ransac = "own") {
     return params({{"max_kept_planes", std::int64_t{3}}, {"max_fit_points", std::int64_t{4000}},
-                   {"max_iterations", std::int64_t{150}}, {"cell_m", 0.03}, {"noise_adaptive", true}});
+                   {"max_iterations", std::int64_t{150}}, {"cell_m", 0.03}, {"noise_adaptive", true}, {"ransac", ransac}});
   }
 };
 
@@ -75,10 +75,11 @@ void BM_VoxelGrid(benchmark::State& state) {
   inputs();  // built outside the timed loop
   for (auto _ : state) benchmark::DoNotOptimize(run("filters.voxel_grid", params({{"leaf_m", 0.03}}), {{"in", inputs().scan}}, "out"));
 }
+// Arg: 0 PCL's SACSegmentation, 1 ladderflow's own RANSAC (ladder.yaml's).
 void BM_RemovePlanes(benchmark::State& state) {
   inputs();
-  for (auto _ : state)
-    benchmark::DoNotOptimize(run("filters.remove_planes", Inputs::plane_params(), {{"in", inputs().downsampled}}, "out"));
+  const Params p = Inputs::plane_params(state.range(0) ? "own" : "pcl");
+  for (auto _ : state) benchmark::DoNotOptimize(run("filters.remove_planes", p, {{"in", inputs().downsampled}}, "out"));
 }
 void BM_LadderAxis(benchmark::State& state) {
   inputs();
@@ -108,7 +109,7 @@ void BM_VectorPairKeypoints(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_VoxelGrid)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_RemovePlanes)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RemovePlanes)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LadderAxis)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_IcpCloud)->Arg(0)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VectorPairKeypoints)->Unit(benchmark::kMillisecond);

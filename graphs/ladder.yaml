@@ -34,7 +34,7 @@ nodes:
     params: {leaf_m: 0.03}
   - id: planes
     type: filters.remove_planes
-    params: {distance_m: 0.02, min_area_m2: 1.5, max_kept_planes: 3, max_fit_points: 4000, max_iterations: 150, cell_m: 0.03, noise_adaptive: true, seed: "${seed}"}
+    params: {distance_m: 0.02, min_area_m2: 1.5, max_kept_planes: 3, max_fit_points: 4000, max_iterations: 150, cell_m: 0.03, noise_adaptive: true, ransac: own, seed: "${seed}"}
   - id: nonplanar
     type: filters.remove_large_clusters
     params: {tolerance_m: 0.05, max_thickness_m: 0.10, min_extent_m: 0.3}
@@ -55,9 +55,9 @@ nodes:
   - id: roi
     type: geometry.box_from_pose
     params:
-      size_m: [1.0, 1.0, 4.0]
+      size_m: [0.9, 0.6, 4.0]          # across the rungs, through the face, along the rails
       center_in_model_m: [0.0, 0.0, 1.7]
-      follow_yaw: true
+      follow_pose: true                # lean included: thin through the face, so little of a wall behind comes along
       fallback_size_m: [0.0, 0.0, 0.0]   # pass 1 has no pose: nothing to refine yet
   - id: fine_crop
     type: filters.crop_box

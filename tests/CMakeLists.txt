@@ -39,3 +39,13 @@ gtest_discover_tests(ladderflow_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 add_test(NAME InstallAndBuildExamplePlugin
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install_example.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/install_example)
+
+# plugins/common's replacements of PCL calls, checked against PCL (and
+# against brute force): this target alone sees PCL, as a plugin does.
+find_package(MPI COMPONENTS C REQUIRED)
+find_package(PCL 1.13 REQUIRED COMPONENTS common kdtree search segmentation)
+add_executable(ladderflow_plugin_internal_tests plugin_internals/test_plugin_internals.cpp)
+target_include_directories(ladderflow_plugin_internal_tests PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(ladderflow_plugin_internal_tests PRIVATE ${PCL_DEFINITIONS})
+target_link_libraries(ladderflow_plugin_internal_tests PRIVATE ladderflow_framework ${PCL_LIBRARIES} GTest::gtest_main)
+gtest_discover_tests(ladderflow_plugin_internal_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)

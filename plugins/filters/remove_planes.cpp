@@ -20,9 +20,11 @@
 #include <algorithm>
 #include <cstdio>
 #include <limits>
+#include <optional>
 
 #include "../common/cloud_ops.hpp"
 #include "../common/pcl_conversions.hpp"
+#include "../common/plane_ransac.hpp"
 #include "../common/seeded_order.hpp"
 #include "ladderflow/plugin.hpp"
 
@@ -56,7 +58,10 @@ class RemovePlanes : public Node {
         .range(0, 1e9);
     c.boolean("noise_adaptive", false,
               "measure the range noise on the largest plane first and widen distance_m to 3 sigma when it is noisier");
-    c.integer("seed", 1, "random seed (orders the points PCL samples from)").range(0, 4294967295.0);
+    c.string("ransac", std::string("pcl"),
+             "pcl (PCL's SACSegmentation) or own (a seeded RANSAC whose inlier count vectorises; same rule, several "
+             "times faster on generic x86-64 builds of PCL)");
+    c.integer("seed", 1, "random seed (orders the points PCL samples from; seeds the own RANSAC's draws)").range(0, 4294967295.0);
     return c;
   }
 
@@ -72,38 +77,38 @@ class RemovePlanes : public Node {
     max_iterations_ = p.integer("max_iterations");
     seed_ = static_cast<std::uint64_t>(p.integer("seed"));
     adaptive_ = p.boolean("noise_adaptive");
+    const std::string ransac = p.string("ransac");
+    if (ransac != "pcl" && ransac != "own") throw std::invalid_argument("ransac must be pcl or own, not '" + ransac + "'");
+    own_ransac_ = ransac == "own";
     max_fit_points_ = static_cast<std::size_t>(p.integer("max_fit_points"));
   }
 
   void process(ProcessContext& context) override {
     const auto& cloud = context.input<PointCloud>("in");
-    const auto pcl_cloud = pcl_bridge::to_pcl(cloud);
     std::vector<char> removed(cloud.size(), 0), set_aside(cloud.size(), 0);
     std::int64_t planes = 0;
     double floor_z = std::numeric_limits<double>::quiet_NaN();
     std::int64_t kept_planes = 0;
     double sigma = std::numeric_limits<double>::quiet_NaN();
     double distance = distance_;
+    // Points of `indices` within `d` of a plane.
+    const auto within = [&](const Eigen::Vector4d& plane, const std::vector<int>& indices, std::size_t count, double d) {
+      std::vector<int> inliers;
+      for (std::size_t k = 0; k < count; ++k)
+        if (std::abs(plane.head<3>().dot(cloud.points[indices[k]].cast<double>()) + plane[3]) <= d) inliers.push_back(indices[k]);
+      std::sort(inliers.begin(), inliers.end());
+      return inliers;
+    };
     if (adaptive_ && cloud.size() >= 3) {
       // A wide first fit; the median distance of its inliers to the plane
       // is 0.674 sigma for Gaussian noise.
-      pcl::SACSegmentation<pcl::PointXYZ> sac;
-      sac.setModelType(pcl::SACMODEL_PLANE);
-      sac.setMethodType(pcl::SAC_RANSAC);
-      sac.setDistanceThreshold(0.08);
-      sac.setMaxIterations(static_cast<int>(max_iterations_));
-      sac.setInputCloud(pcl_cloud);
       const auto order = seeded_permutation(cloud.size(), seed_);
       const std::size_t n = max_fit_points_ ? std::min(max_fit_points_, order.size()) : order.size();
-      sac.setIndices(pcl::make_shared<pcl::Indices>(order.begin(), order.begin() + static_cast<long>(n)));
-      pcl::PointIndices inliers;
-      pcl::ModelCoefficients c;
-      sac.segment(inliers, c);
-      if (inliers.indices.size() >= 100) {
-        const Eigen::Vector4d plane(c.values[0], c.values[1], c.values[2], c.values[3]);
-        const double norm = plane.head<3>().norm();
+      const auto plane = fit_plane(cloud, order, n, 0.08, seed_);
+      const std::vector<int> inliers = plane ? within(*plane, order, n, 0.08) : std::vector<int>();
+      if (inliers.size() >= 100) {
         std::vector<double> d;
-        for (int i : inliers.indices) d.push_back(std::abs(plane.head<3>().dot(cloud.points[i].cast<double>()) + plane[3]) / norm);
+        for (int i : inliers) d.push_back(std::abs(plane->head<3>().dot(cloud.points[i].cast<double>()) + (*plane)[3]));
         std::nth_element(d.begin(), d.begin() + static_cast<long>(d.size() / 2), d.end());
         sigma = d[d.size() / 2] / 0.674;
         distance = std::max(distance_, 3.0 * sigma);
@@ -112,54 +117,41 @@ class RemovePlanes : public Node {
         context.note(line);
       }
     }
+    // One seeded order for every fit: what is left of it is still a
+    // random order of what is left.
+    const std::vector<int> order = seeded_permutation(cloud.size(), seed_ + 1);
     for (std::int64_t fit = 0; fit < max_planes_; ++fit) {
       // Candidates: not removed, not on a small plane already seen.
       std::vector<int> remaining;
-      for (int i : seeded_permutation(cloud.size(), seed_ + static_cast<std::uint64_t>(fit)))
+      for (int i : order)
         if (!removed[i] && !set_aside[i]) remaining.push_back(i);
       if (static_cast<std::int64_t>(remaining.size()) < min_inliers_) break;
-      pcl::SACSegmentation<pcl::PointXYZ> sac;
-      sac.setModelType(pcl::SACMODEL_PLANE);
-      sac.setMethodType(pcl::SAC_RANSAC);
-      sac.setDistanceThreshold(distance);
-      sac.setMaxIterations(static_cast<int>(max_iterations_));
-      sac.setInputCloud(pcl_cloud);
       // The remaining points are in seeded random order: a prefix is a
-      // seeded random sample.
+      // seeded random sample. The plane comes from the sample, its inliers
+      // from all remaining points.
       const std::size_t fit_count =
           max_fit_points_ ? std::min(max_fit_points_, remaining.size()) : remaining.size();
-      sac.setIndices(pcl::make_shared<pcl::Indices>(remaining.begin(), remaining.begin() + static_cast<long>(fit_count)));
-      pcl::PointIndices inliers;
-      pcl::ModelCoefficients coefficients;
-      sac.segment(inliers, coefficients);
-      const double scale = static_cast<double>(remaining.size()) / static_cast<double>(fit_count);
-      if (static_cast<double>(inliers.indices.size()) * scale < static_cast<double>(min_inliers_) || coefficients.values.size() < 4) break;
-      if (fit_count < remaining.size()) {
-        // The plane from the sample; its inliers among all remaining points.
-        const Eigen::Vector4d plane(coefficients.values[0], coefficients.values[1], coefficients.values[2], coefficients.values[3]);
-        const double norm = plane.head<3>().norm();
-        inliers.indices.clear();
-        for (int i : remaining)
-          if (std::abs(plane.head<3>().dot(cloud.points[i].cast<double>()) + plane[3]) <= distance * norm) inliers.indices.push_back(i);
-        std::sort(inliers.indices.begin(), inliers.indices.end());
-      }
-      const Eigen::Vector3d normal(coefficients.values[0], coefficients.values[1], coefficients.values[2]);
-      const Coverage coverage = covered_area(cloud, inliers.indices, normal.normalized());
+      const auto plane = fit_plane(cloud, remaining, fit_count, distance, seed_ + 2 + static_cast<std::uint64_t>(fit));
+      if (!plane) break;
+      const std::vector<int> inliers = within(*plane, remaining, remaining.size(), distance);
+      if (static_cast<std::int64_t>(inliers.size()) < min_inliers_) break;
+      const Eigen::Vector3d normal = plane->head<3>();
+      const Coverage coverage = covered_area(cloud, inliers, normal);
       const bool large = coverage.area >= min_area_ ||
                          (coverage.area >= min_dense_area_ && coverage.area >= min_fill_ * coverage.rectangle);
-      for (int i : inliers.indices) (large ? removed : set_aside)[i] = 1;
+      for (int i : inliers) (large ? removed : set_aside)[i] = 1;
       char line[160];
       std::snprintf(line, sizeof(line), "plane %lld: %zu inliers, %.2f m^2 covered of %.2f m^2: %s",
-                    static_cast<long long>(fit + 1), inliers.indices.size(), coverage.area, coverage.rectangle,
+                    static_cast<long long>(fit + 1), inliers.size(), coverage.area, coverage.rectangle,
                     large ? "removed" : "kept");
       context.note(line);
       if (kept_planes > max_kept_) break;
       planes += large;
       kept_planes += !large;
-      if (large && std::abs(normal.normalized().z()) > std::cos(15.0 * M_PI / 180.0)) {
+      if (large && std::abs(normal.z()) > std::cos(15.0 * M_PI / 180.0)) {
         double z = 0;
-        for (int i : inliers.indices) z += cloud.points[i].z();
-        z /= static_cast<double>(inliers.indices.size());
+        for (int i : inliers) z += cloud.points[i].z();
+        z /= static_cast<double>(inliers.size());
         if (std::isnan(floor_z) || z < floor_z) floor_z = z;
       }
     }
@@ -177,6 +169,41 @@ class RemovePlanes : public Node {
   }
 
  private:
+  // A plane (unit normal, offset) from RANSAC on the first `count` points
+  // of `order`, by PCL's SACSegmentation or by PlaneRansac (see
+  // plane_ransac.hpp for why both).
+  std::optional<Eigen::Vector4d> fit_plane(const PointCloud& cloud, const std::vector<int>& order, std::size_t count,
+                                           double distance, std::uint64_t seed) const {
+    if (own_ransac_) {
+      std::vector<Eigen::Vector3f> sample;
+      sample.reserve(count);
+      for (std::size_t k = 0; k < count; ++k) sample.push_back(cloud.points[static_cast<std::size_t>(order[k])]);
+      const auto plane = PlaneRansac(sample).fit(static_cast<float>(distance), static_cast<int>(max_iterations_), seed);
+      if (!plane) return std::nullopt;
+      return plane->cast<double>();
+    }
+    // PCL seeds its own generator with a fixed value: the seeded order of
+    // the points is what makes its outcome follow `seed`.
+    auto sample = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+    sample->reserve(count);
+    for (std::size_t k = 0; k < count; ++k) {
+      const auto& p = cloud.points[static_cast<std::size_t>(order[k])];
+      sample->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+    }
+    pcl::SACSegmentation<pcl::PointXYZ> sac;
+    sac.setModelType(pcl::SACMODEL_PLANE);
+    sac.setMethodType(pcl::SAC_RANSAC);
+    sac.setDistanceThreshold(distance);
+    sac.setMaxIterations(static_cast<int>(max_iterations_));
+    sac.setInputCloud(sample);
+    pcl::PointIndices inliers;
+    pcl::ModelCoefficients c;
+    sac.segment(inliers, c);
+    if (c.values.size() < 4 || inliers.indices.size() < 3) return std::nullopt;
+    const Eigen::Vector4d plane(c.values[0], c.values[1], c.values[2], c.values[3]);
+    return plane / plane.head<3>().norm();
+  }
+
   struct Coverage {
     double area = 0;       // of the occupied cells
     double rectangle = 0;  // of the inliers' bounding rectangle, in their principal axes
@@ -214,7 +241,7 @@ class RemovePlanes : public Node {
   double distance_ = 0.02, min_area_ = 1.5, min_dense_area_ = 0.3, min_fill_ = 0.5, cell_ = 0.02;
   std::int64_t min_inliers_ = 200, max_planes_ = 12, max_kept_ = 4, max_iterations_ = 500;
   std::uint64_t seed_ = 1;
-  bool adaptive_ = false;
+  bool adaptive_ = false, own_ransac_ = false;
   std::size_t max_fit_points_ = 0;
 };
 

@@ -29,6 +29,9 @@ class BoxFromPose : public Node {
         .size(3).with_unit("m");
     c.boolean("follow_yaw", false,
               "turn the box with the pose's yaw; false keeps it square to the sensor as in the paper");
+    c.boolean("follow_pose", false,
+              "turn the box with the whole pose, lean included (box axes: the model's x, y, z): a leaning ladder then "
+              "fits a box as thin as the ladder is deep, and less of the wall behind it comes along");
     c.reals("fallback_center_m", {1.25, 0.0, 0.0}, "box centre when no pose is given (step 1)").size(3).with_unit("m");
     c.reals("fallback_size_m", {2.5, 5.0, 5.0}, "box size when no pose is given (step 1)")
         .size(3).range(0.0, 1000.0).with_unit("m");
@@ -43,6 +46,8 @@ class BoxFromPose : public Node {
     size_ = vec("size_m");
     center_in_model_ = vec("center_in_model_m");
     follow_yaw_ = params.boolean("follow_yaw");
+    follow_pose_ = params.boolean("follow_pose");
+    if (follow_yaw_ && follow_pose_) throw std::invalid_argument("follow_yaw and follow_pose exclude each other");
     fallback_.center = vec("fallback_center_m");
     fallback_.size = vec("fallback_size_m");
   }
@@ -56,7 +61,9 @@ class BoxFromPose : public Node {
     OrientedBox box;
     box.center = T.topLeftCorner<3, 3>() * center_in_model_ + T.topRightCorner<3, 1>();
     box.size = size_;
-    if (follow_yaw_) {
+    if (follow_pose_) {
+      box.rotation = T.topLeftCorner<3, 3>();
+    } else if (follow_yaw_) {
       const Eigen::Vector3d x_axis = T.topLeftCorner<3, 3>().col(0);
       const double yaw = std::atan2(x_axis.y(), x_axis.x());
       box.rotation = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -66,7 +73,7 @@ class BoxFromPose : public Node {
 
  private:
   Eigen::Vector3d size_, center_in_model_;
-  bool follow_yaw_ = false;
+  bool follow_yaw_ = false, follow_pose_ = false;
   OrientedBox fallback_;
 };
 

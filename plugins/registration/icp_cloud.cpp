@@ -13,6 +13,7 @@
 #include <pcl/search/kdtree.h>
 
 #include "../common/pcl_conversions.hpp"
+#include "batch_correspondences.hpp"
 #include "../common/visible_model.hpp"
 #include "ladderflow/plugin.hpp"
 
@@ -60,9 +61,12 @@ class IcpCloud : public Node {
     double rms = std::numeric_limits<double>::infinity();
     bool converged = false;
     const auto target = pcl_bridge::to_pcl_normals(scene);
-    // One k-d tree for every stage and for judging the result.
-    auto tree = pcl::make_shared<pcl::search::KdTree<pcl::PointNormal>>();
-    if (target->size() >= 10) tree->setInputCloud(target);
+    // One k-d tree for every stage and for judging the result, queried a
+    // cloud at a time (batch_correspondences.hpp). PCL's ICP wants a search
+    // object of its own kind; marked as built, it is never used.
+    auto unused_tree = pcl::make_shared<pcl::search::KdTree<pcl::PointNormal>>();
+    auto batch_index = std::make_shared<pcl::search::FlannSearch<pcl::PointNormal>>();
+    if (target->size() >= 10) batch_index->setInputCloud(target);
     // The visible side for a pose, in the sensor frame, every k-th point: a
     // sampled mesh lists its points in random order, so a stride is a
     // uniform subset.
@@ -83,10 +87,11 @@ class IcpCloud : public Node {
     const auto inlier_share = [&](const Eigen::Matrix4d& T, double distance) {
       const auto source = source_at(T);
       if (source->empty()) return 0.0;
-      pcl::Indices index(1);
-      std::vector<float> squared(1);
+      std::vector<pcl::Indices> nearest;
+      std::vector<std::vector<float>> squared;
+      batch_index->nearestKSearch(*source, pcl::Indices(), 1, nearest, squared);
       std::size_t inliers = 0;
-      for (const auto& p : source->points) inliers += tree->nearestKSearch(p, 1, index, squared) > 0 && squared[0] <= distance * distance;
+      for (const auto& d : squared) inliers += !d.empty() && d[0] <= distance * distance;
       return static_cast<double>(inliers) / static_cast<double>(source->size());
     };
     if (target->size() >= 10) {
@@ -97,7 +102,8 @@ class IcpCloud : public Node {
         pcl::IterativeClosestPointWithNormals<pcl::PointNormal, pcl::PointNormal> icp;
         icp.setInputSource(source);
         icp.setInputTarget(target);
-        icp.setSearchMethodTarget(tree, true);
+        icp.setSearchMethodTarget(unused_tree, true);
+        icp.setCorrespondenceEstimation(pcl::make_shared<BatchCorrespondences<pcl::PointNormal>>(batch_index));
         icp.setMaxCorrespondenceDistance(distance);
         icp.setMaximumIterations(iterations_);
         icp.setTransformationEpsilon(1e-10);

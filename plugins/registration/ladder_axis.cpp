@@ -33,9 +33,9 @@
 #include <limits>
 #include <optional>
 
-#include <pcl/kdtree/kdtree_flann.h>
 
 #include "../common/euclidean_clusters.hpp"
+#include "../common/nearest_distances.hpp"
 #include "../common/point_shape.hpp"
 #include "../common/visible_model.hpp"
 #include "ladderflow/plugin.hpp"
@@ -174,8 +174,7 @@ class LadderAxis : public Node {
     // Every candidate point, for confirming a posed model.
     PointCloud evidence = cloud;
     if (planar) evidence.points.insert(evidence.points.end(), planar->points.begin(), planar->points.end());
-    pcl::KdTreeFLANN<pcl::PointXYZ> tree;
-    if (evidence.size()) tree.setInputCloud(pcl_bridge::to_pcl(evidence));
+    const NearestDistances<pcl::PointXYZ> nearest(pcl_bridge::to_pcl(evidence));
     // A share, so a sample will do: 600 of the visible points (the model's
     // points are in random order) put it within a few per cent, and every
     // hypothesis costs one query per point.
@@ -183,15 +182,15 @@ class LadderAxis : public Node {
       const PosedPoints visible = visible_model_points(model.cloud, T);
       if (visible.points.empty() || evidence.size() == 0) return 0.0;
       const std::size_t stride = std::max<std::size_t>(1, visible.points.size() / 600);
-      pcl::Indices index(1);
-      std::vector<float> squared(1);
-      std::size_t hits = 0, tried = 0;
-      for (std::size_t i = 0; i < visible.points.size(); i += stride, ++tried) {
-        const auto& p = visible.points[i];
-        const double r = std::max(0.04, 0.8 * p.norm() * 0.6 * M_PI / 180.0);
-        hits += tree.nearestKSearch(pcl::PointXYZ(p.x(), p.y(), p.z()), 1, index, squared) > 0 && squared[0] <= r * r;
+      std::vector<Eigen::Vector3f> sample;
+      for (std::size_t i = 0; i < visible.points.size(); i += stride) sample.push_back(visible.points[i]);
+      const std::vector<float> squared = nearest.squared_at(sample);
+      std::size_t hits = 0;
+      for (std::size_t k = 0; k < sample.size(); ++k) {
+        const double r = std::max(0.04, 0.8 * sample[k].norm() * 0.6 * M_PI / 180.0);
+        hits += squared[k] <= r * r;
       }
-      return static_cast<double>(hits) / static_cast<double>(tried);
+      return static_cast<double>(hits) / static_cast<double>(sample.size());
     };
 
     Pose best_pose;

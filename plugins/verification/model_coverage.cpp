@@ -9,12 +9,12 @@
 //   - id: verify
 //     type: verification.model_coverage
 //     params: {inlier_m: 0.03, min_coverage: 0.5}
-#include <pcl/kdtree/kdtree_flann.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
+#include "../common/nearest_distances.hpp"
 #include "../common/pcl_conversions.hpp"
 #include "../common/visible_model.hpp"
 #include "ladderflow/plugin.hpp"
@@ -75,29 +75,29 @@ class ModelCoverage : public Node {
     if (expected.size() < min_visible_)
       return finish(false, 0.0, "only " + std::to_string(expected.size()) + " model points would be visible at this pose");
     if (scene.size() == 0) return finish(false, 0.0, "no scene points near the pose");
-    pcl::KdTreeFLANN<pcl::PointXYZ> tree;
-    tree.setInputCloud(pcl_bridge::to_pcl(scene));
-    std::size_t confirmed = 0;
-    pcl::Indices index(1);
-    std::vector<float> squared(1);
+    const NearestDistances<pcl::PointXYZ> nearest(pcl_bridge::to_pcl(scene));
     const auto inlier_at = [&](const Eigen::Vector3d& p) { return std::max(inlier_, 0.8 * p.norm() * angular_step_); };
+    std::size_t confirmed = 0;
     double widest = inlier_;
-    for (const auto& p : expected) {
-      const double r = inlier_at(p.cast<double>());
+    const std::vector<float> expected_squared = nearest.squared_at(expected);
+    for (std::size_t k = 0; k < expected.size(); ++k) {
+      const double r = inlier_at(expected[k].cast<double>());
       widest = std::max(widest, r);
-      if (tree.nearestKSearch(pcl::PointXYZ(p.x(), p.y(), p.z()), 1, index, squared) > 0 && squared[0] <= r * r)
-        ++confirmed;
+      confirmed += expected_squared[k] <= r * r;
     }
     const double coverage = static_cast<double>(confirmed) / static_cast<double>(expected.size());
     // The holes: scene points there mean a surface where the model is open.
-    std::size_t holes = 0, filled = 0;
+    std::vector<Eigen::Vector3d> holes_in_range;
     for (const auto& h : hole_samples(model, widest)) {
       const Eigen::Vector3d p = (pose * h.cast<double>().homogeneous()).head<3>();
-      if (p.norm() > max_range_) continue;
-      ++holes;
-      const double r = inlier_at(p);
-      if (tree.nearestKSearch(pcl::PointXYZ(p.x(), p.y(), p.z()), 1, index, squared) > 0 && squared[0] <= r * r)
-        ++filled;
+      if (p.norm() <= max_range_) holes_in_range.push_back(p);
+    }
+    const std::size_t holes = holes_in_range.size();
+    std::size_t filled = 0;
+    const std::vector<float> hole_squared = nearest.squared_at(holes_in_range);
+    for (std::size_t k = 0; k < holes; ++k) {
+      const double r = inlier_at(holes_in_range[k]);
+      filled += hole_squared[k] <= r * r;
     }
     const double occupancy = holes ? static_cast<double>(filled) / static_cast<double>(holes) : 0.0;
     char text[260];
@@ -119,16 +119,15 @@ class ModelCoverage : public Node {
     if (model.size() == 0) return samples;
     Eigen::Vector3f lo = model.points[0], hi = model.points[0];
     for (const auto& p : model.points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-    pcl::KdTreeFLANN<pcl::PointXYZ> tree;
-    tree.setInputCloud(pcl_bridge::to_pcl(model));
-    pcl::Indices index(1);
-    std::vector<float> squared(1);
+    const NearestDistances<pcl::PointXYZ> nearest(pcl_bridge::to_pcl(model));
     const float step = static_cast<float>(hole_grid_);
     const float clearance = std::max(2 * step, static_cast<float>(inlier + 0.01));
+    std::vector<Eigen::Vector3f> grid;
     for (float x = lo.x() + step; x < hi.x() - step; x += step)
-      for (float z = lo.z() + step; z < hi.z() - step; z += step)
-        if (tree.nearestKSearch(pcl::PointXYZ(x, 0.f, z), 1, index, squared) > 0 && squared[0] > clearance * clearance)
-          samples.emplace_back(x, 0.f, z);
+      for (float z = lo.z() + step; z < hi.z() - step; z += step) grid.emplace_back(x, 0.f, z);
+    const std::vector<float> squared = nearest.squared_at(grid);
+    for (std::size_t k = 0; k < grid.size(); ++k)
+      if (squared[k] > clearance * clearance) samples.push_back(grid[k]);
     return samples;
   }
 
