@@ -1,5 +1,6 @@
 // features.normals: a normal per point from the plane fitted to its
-// neighbours (PCL NormalEstimation, as the paper's section 2.2.3 says),
+// neighbours (PCL's computePointNormal, as NormalEstimation and the
+// paper's section 2.2.3 do),
 // turned toward a viewpoint so normals of one surface agree in sign, which
 // the 3D Vector Pair features (dot products of normals) depend on.
 //
@@ -7,7 +8,8 @@
 //     type: features.normals
 //     params: {radius_m: 0.03, viewpoint_m: [0, 0, 0]}
 #include <pcl/features/normal_3d.h>
-#include <pcl/search/kdtree.h>
+#include <pcl/search/flann_search.h>
+#include <pcl/search/impl/flann_search.hpp>
 
 #include "../common/pcl_conversions.hpp"
 #include "ladderflow/plugin.hpp"
@@ -18,7 +20,7 @@ namespace {
 class Normals : public Node {
  public:
   static Contract contract() {
-    Contract c("features.normals", "Normals from local plane fits (PCL NormalEstimation), turned toward a viewpoint.");
+    Contract c("features.normals", "Normals from local plane fits (PCL computePointNormal), turned toward a viewpoint.");
     c.input("in", PortType::Cloud, "the cloud");
     c.output("out", PortType::CloudNormals, "the points with their normals (points without enough neighbours dropped)");
     c.real("radius_m", 0.03, "neighbourhood radius; 0 uses k neighbours instead").range(0, 10).with_unit("m");
@@ -38,17 +40,22 @@ class Normals : public Node {
     const auto& cloud = context.input<PointCloud>("in");
     PointCloud out;
     if (cloud.size() >= 3) {
+      // PCL's NormalEstimation, with the neighbour search done for all
+      // points in one batch (see common/nearest_distances.hpp for why):
+      // the same plane fit and viewpoint flip per point.
       const auto pcl_cloud = pcl_bridge::to_pcl(cloud);
-      pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> estimation;
-      estimation.setInputCloud(pcl_cloud);
-      estimation.setSearchMethod(pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ>>());
-      if (radius_ > 0) estimation.setRadiusSearch(radius_);
-      else estimation.setKSearch(k_);
-      estimation.setViewPoint(viewpoint_.x(), viewpoint_.y(), viewpoint_.z());
-      pcl::PointCloud<pcl::Normal> normals;
-      estimation.compute(normals);
+      pcl::search::FlannSearch<pcl::PointXYZ> index;
+      index.setInputCloud(pcl_cloud);
+      std::vector<pcl::Indices> neighbours;
+      std::vector<std::vector<float>> squared;
+      if (radius_ > 0) index.radiusSearch(*pcl_cloud, pcl::Indices(), radius_, neighbours, squared);
+      else index.nearestKSearch(*pcl_cloud, pcl::Indices(), k_, neighbours, squared);
       for (std::size_t i = 0; i < cloud.size(); ++i) {
-        const Eigen::Vector3f n = normals.points[i].getNormalVector3fMap();
+        Eigen::Vector4f plane;
+        float curvature = 0;
+        if (neighbours[i].size() < 3 || !pcl::computePointNormal(*pcl_cloud, neighbours[i], plane, curvature)) continue;
+        pcl::flipNormalTowardsViewpoint((*pcl_cloud)[i], viewpoint_.x(), viewpoint_.y(), viewpoint_.z(), plane);
+        const Eigen::Vector3f n = plane.head<3>();
         if (!n.allFinite() || n.squaredNorm() < 0.5f) continue;
         out.points.push_back(cloud.points[i]);
         out.normals.push_back(n.normalized());
