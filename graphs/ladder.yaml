@@ -43,7 +43,7 @@ nodes:
     params: {tolerance_m: 0.05, tolerance_per_m: 0.015, min_extent_m: 0.8, min_points: 20}
   - id: noise
     type: filters.remove_outliers
-    params: {method: radius, radius_m: 0.05, min_neighbours: 3}
+    params: {method: radius, radius_m: 0.08, min_neighbours: 3}
   - id: planar_downsample        # the kept planes are dense; hypotheses need their shape, not every point
     type: filters.voxel_grid
     params: {leaf_m: 0.04}

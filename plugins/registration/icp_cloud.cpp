@@ -37,6 +37,9 @@ class IcpCloud : public Node {
               "fit at most this many of the visible model points, every k-th (0: all): the cost of ICP is its "
               "nearest-neighbour queries, and a thousand points pin six degrees of freedom as well as five thousand")
         .range(0, 1e9);
+    c.boolean("symmetric", false,
+              "PCL's symmetric point-to-plane objective (model and scene normals both), instead of the scene's normals "
+              "alone: noisy scans give noisy scene normals");
     c.boolean("keep_better", true,
               "keep the starting pose when more of the visible model lies within the last distance of the scene there "
               "than at the refined pose");
@@ -51,6 +54,7 @@ class IcpCloud : public Node {
     snap_ = p.boolean("snap_to_floor");
     max_source_points_ = static_cast<std::size_t>(p.integer("max_source_points"));
     keep_better_ = p.boolean("keep_better");
+    symmetric_ = p.boolean("symmetric");
   }
 
   void process(ProcessContext& context) override {
@@ -104,6 +108,7 @@ class IcpCloud : public Node {
         icp.setInputTarget(target);
         icp.setSearchMethodTarget(unused_tree, true);
         icp.setCorrespondenceEstimation(pcl::make_shared<BatchCorrespondences<pcl::PointNormal>>(batch_index));
+        icp.setUseSymmetricObjective(symmetric_);
         icp.setMaxCorrespondenceDistance(distance);
         icp.setMaximumIterations(iterations_);
         icp.setTransformationEpsilon(1e-10);
@@ -142,7 +147,7 @@ class IcpCloud : public Node {
   int iterations_ = 15;
   bool snap_ = true;
   std::size_t max_source_points_ = 0;
-  bool keep_better_ = true;
+  bool keep_better_ = true, symmetric_ = false;
 };
 
 }  // namespace

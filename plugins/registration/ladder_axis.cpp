@@ -30,6 +30,7 @@
 //   edges: [candidates.out -> hypotheses.candidates, model.model -> hypotheses.model,
 //           planes.floor_z_m -> hypotheses.floor_z]
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <optional>
 
@@ -198,8 +199,9 @@ class LadderAxis : public Node {
     std::int64_t made = 0;
     // `axis_point` is on the ladder's middle line; the points seen reach
     // from `low` to `high` along `up` from it.
-    const auto consider = [&](Eigen::Vector3d x, const Eigen::Vector3d& up, const Eigen::Vector3d& axis_point, double low,
-                              double high, double shape_score) {
+    const char* best_kind = "none";
+    const auto consider = [&](const char* kind, Eigen::Vector3d x, const Eigen::Vector3d& up, const Eigen::Vector3d& axis_point,
+                              double low, double high, double shape_score) {
       double foot = low;
       if (std::isfinite(floor_z)) {
         foot = (floor_z - axis_point.z()) / up.z();
@@ -209,7 +211,7 @@ class LadderAxis : public Node {
       const Eigen::Matrix4d T = frame(x, up, axis_point + foot * up);
       ++made;
       const double score = shape_score * (0.1 + confirmed_share(T));
-      if (score > best_score) best_score = score, best_pose.matrix = T;
+      if (score > best_score) best_score = score, best_pose.matrix = T, best_kind = kind;
     };
     const auto height_score = [&](double height) { return std::min(1.0, height / size.height); };
 
@@ -228,7 +230,7 @@ class LadderAxis : public Node {
           u.shape.centroid + 0.5 * (u.left + u.right) * u.across - 0.5 * size.depth * y;
       const double shape_score = std::exp(-std::abs(u.width() - size.width) / (0.1 * size.width)) * height_score(u.height()) *
                                  std::min(1.0, 0.05 / std::max(1e-3, robust_thickness(u.cloud->points, u.indices, u.shape)));
-      consider(u.across, u.up, axis_point, u.bottom, u.top, shape_score);
+      consider("whole ladder", u.across, u.up, axis_point, u.bottom, u.top, shape_score);
     }
 
     // Two rails: parallel, upright, side by side at the model's spacing.
@@ -255,7 +257,7 @@ class LadderAxis : public Node {
         const Eigen::Vector3d axis_point = ca + 0.5 * between - 0.25 * size.depth * y;
         const double shape_score = std::exp(-std::abs(spacing - size.rail_spacing) / (0.1 * size.rail_spacing)) *
                                    height_score(std::max(a.height(), b.height()));
-        consider(x, up, axis_point, std::min(a.bottom, shift + b.bottom), std::max(a.top, shift + b.top), shape_score);
+        consider("rail pair", x, up, axis_point, std::min(a.bottom, shift + b.bottom), std::max(a.top, shift + b.top), shape_score);
       }
 
     // One rail, edge on: the other is behind it, along the line of sight.
@@ -275,10 +277,13 @@ class LadderAxis : public Node {
           y = (y - y.dot(r.up) * r.up).normalized();
           x = y.cross(r.up);
         }
-        consider(x, r.up, axis_point, r.bottom, r.top, 0.3 * height_score(r.height()));
+        consider("lone rail", x, r.up, axis_point, r.bottom, r.top, 0.3 * height_score(r.height()));
       }
 
-    context.note(std::to_string(made) + " hypotheses from " + std::to_string(uprights.size()) + " upright cluster(s)");
+    char line[160];
+    std::snprintf(line, sizeof(line), "%lld hypotheses from %zu upright cluster(s); best: %s, score %.2f",
+                  static_cast<long long>(made), uprights.size(), best_kind, best_score);
+    context.note(line);
     context.output("pose", best_pose);
     context.output("score", best_score);
     context.output("found", made > 0);

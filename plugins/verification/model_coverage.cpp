@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "../common/depth_buffer.hpp"
 #include "../common/nearest_distances.hpp"
 #include "../common/pcl_conversions.hpp"
 #include "../common/visible_model.hpp"
@@ -42,6 +43,10 @@ class ModelCoverage : public Node {
     c.integer("min_visible", 150, "fewer visible model points is too little to judge").range(1, 1e9);
     c.real("hole_grid_m", 0.03, "spacing of the samples of the model's holes").range(0.001, 1).with_unit("m");
     c.real("max_hole_occupancy", 0.25, "share of hole samples the scene may fill (a wall fills them all)").range(0, 1);
+    c.integer("min_hole_samples", 60,
+              "fewer hole samples left in view (the rest hidden by the model itself, near edge on) are too few to "
+              "judge: the hole test is then skipped, and the result says so")
+        .range(0, 1e9);
     c.real("max_range_m", 30, "model points beyond the sensor's range are not expected").range(0.1, 1e4).with_unit("m");
     return c;
   }
@@ -54,6 +59,7 @@ class ModelCoverage : public Node {
     max_range_ = p.real("max_range_m");
     hole_grid_ = p.real("hole_grid_m");
     max_hole_occupancy_ = p.real("max_hole_occupancy");
+    min_hole_samples_ = static_cast<std::size_t>(p.integer("min_hole_samples"));
   }
 
   void process(ProcessContext& context) override {
@@ -87,10 +93,19 @@ class ModelCoverage : public Node {
     }
     const double coverage = static_cast<double>(confirmed) / static_cast<double>(expected.size());
     // The holes: scene points there mean a surface where the model is open.
+    // Holes the model itself hides (behind the near rail, seen near edge
+    // on) are not judged: the scan cannot show them open.
+    const DepthBuffer model_depth(expected, hole_grid_ / std::max(0.1, pose.topRightCorner<3, 1>().norm()));
     std::vector<Eigen::Vector3d> holes_in_range;
+    std::size_t hidden_holes = 0;
     for (const auto& h : hole_samples(model, widest)) {
       const Eigen::Vector3d p = (pose * h.cast<double>().homogeneous()).head<3>();
-      if (p.norm() <= max_range_) holes_in_range.push_back(p);
+      if (p.norm() > max_range_) continue;
+      if (model_depth.hidden(p.cast<float>(), 0.01f)) {
+        ++hidden_holes;
+        continue;
+      }
+      holes_in_range.push_back(p);
     }
     const std::size_t holes = holes_in_range.size();
     std::size_t filled = 0;
@@ -99,15 +114,20 @@ class ModelCoverage : public Node {
       const double r = inlier_at(holes_in_range[k]);
       filled += hole_squared[k] <= r * r;
     }
-    const double occupancy = holes ? static_cast<double>(filled) / static_cast<double>(holes) : 0.0;
-    char text[260];
-    std::snprintf(text, sizeof(text),
-                  "%.0f%% of %zu visible model points confirmed within %.0f mm or more with range (need %.0f%%); "
-                  "%.0f%% of %zu hole samples filled (allow %.0f%%)",
-                  100 * coverage, expected.size(), 1000 * inlier_, 100 * min_coverage_, 100 * occupancy, holes,
-                  100 * max_hole_occupancy_);
+    const bool judge_holes = holes >= min_hole_samples_;
+    const double occupancy = judge_holes ? static_cast<double>(filled) / static_cast<double>(holes) : 0.0;
+    char coverage_text[160], holes_text[200];
+    std::snprintf(coverage_text, sizeof(coverage_text),
+                  "%.0f%% of %zu visible model points confirmed within %.0f mm or more with range (need %.0f%%); ",
+                  100 * coverage, expected.size(), 1000 * inlier_, 100 * min_coverage_);
+    if (judge_holes)
+      std::snprintf(holes_text, sizeof(holes_text), "%.0f%% of %zu hole samples filled (allow %.0f%%; %zu hidden by the model)",
+                    100 * occupancy, holes, 100 * max_hole_occupancy_, hidden_holes);
+    else
+      std::snprintf(holes_text, sizeof(holes_text), "holes not judged: %zu in view, %zu hidden by the model (seen near edge on)",
+                    holes, hidden_holes);
     const bool found = coverage >= min_coverage_ && occupancy <= max_hole_occupancy_;
-    finish(found, found ? coverage : std::min(coverage, 1.0 - occupancy), text);
+    finish(found, found ? coverage : std::min(coverage, 1.0 - occupancy), std::string(coverage_text) + holes_text);
   }
 
  private:
@@ -133,7 +153,7 @@ class ModelCoverage : public Node {
 
   double inlier_ = 0.03, angular_step_ = 0.6 * M_PI / 180, min_coverage_ = 0.5, max_range_ = 30, hole_grid_ = 0.03,
          max_hole_occupancy_ = 0.25;
-  std::size_t min_visible_ = 150;
+  std::size_t min_visible_ = 150, min_hole_samples_ = 60;
 };
 
 }  // namespace

@@ -131,6 +131,28 @@ objects:
   EXPECT_FALSE(outcome.found) << outcome.reason;
 }
 
+// A plank as wide and tall as the ladder is flat where the ladder is open:
+// face on, the hole test refuses it; near edge on, where the model hides
+// its own holes, plane removal and coverage must.
+TEST(LadderGraph, SaysFoundFalseForPlanksAtAnyAngle) {
+  for (int yaw : {0, 60, 88}) {
+    const sim::Scene scene = sim::parse_scene(R"(name: plank
+seed: 5
+room: {x_m: [-2.5, 7], y_m: [-3, 3]}
+objects:
+  - {type: box, center_m: [2.5, 0.3, 1.4], size_m: [0.03, 0.5, 2.8], yaw_deg: )" + std::to_string(yaw) + R"(}
+  - {type: box, center_m: [4.5, -1.0, 1.5], size_m: [0.03, 0.48, 3.0], yaw_deg: )" + std::to_string(yaw + 5) + R"(}
+)",
+                                              "plank.yaml");
+    const std::string dir = test::temporary_dir("graph_plank_" + std::to_string(yaw));
+    Params write;
+    write.set("path", dir + "/scan.pcd");
+    run_single_node(test::registry(), "io.write_cloud", write, {{"in", Value::of(sim::simulate_scan(scene).cloud)}});
+    const RunOutcome outcome = run_ladder_graph(dir + "/scan.pcd", 2);
+    EXPECT_FALSE(outcome.found) << "yaw " << yaw << ": " << outcome.reason;
+  }
+}
+
 TEST(LadderGraph, SamePoseBitForBitForEveryThreadCount) {
   const std::string scan = test::source_dir() + "/data/scans/pattern1.pcd";
   const RunOutcome one = run_ladder_graph(scan, 1), two = run_ladder_graph(scan, 2), four = run_ladder_graph(scan, 4);

@@ -5,6 +5,7 @@
 
 #include <random>
 
+#include "../../plugins/common/depth_buffer.hpp"
 #include "../../plugins/common/euclidean_clusters.hpp"
 #include "../../plugins/common/nearest_distances.hpp"
 #include "../../plugins/common/plane_ransac.hpp"
@@ -80,4 +81,12 @@ TEST(PlaneRansac, FindsTheLargestPlaneAmongClutterAndFollowsTheSeed) {
   const auto again = PlaneRansac(points).fit(0.02f, 500, 5);
   EXPECT_EQ(*plane, *again);  // same seed, same bits
   EXPECT_FALSE(PlaneRansac({{0, 0, 0}, {1, 1, 1}}).fit(0.02f, 100, 1));
+}
+
+TEST(DepthBuffer, APointIsHiddenOnlyBehindANearerOneInItsDirection) {
+  const DepthBuffer buffer({{2.0f, 0.0f, 0.0f}}, 0.01);
+  EXPECT_TRUE(buffer.hidden({3.0f, 0.0f, 0.0f}, 0.01f));    // straight behind
+  EXPECT_FALSE(buffer.hidden({2.005f, 0.0f, 0.0f}, 0.01f));  // within the margin
+  EXPECT_FALSE(buffer.hidden({1.0f, 0.0f, 0.0f}, 0.01f));    // in front
+  EXPECT_FALSE(buffer.hidden({3.0f, 0.5f, 0.0f}, 0.01f));    // another direction
 }

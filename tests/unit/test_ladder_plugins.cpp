@@ -179,6 +179,29 @@ TEST(ModelCoverage, AcceptsALadderAndRejectsAWall) {
   EXPECT_EQ(out.at("reason").get<std::string>(), "no ladder-shaped cluster in the scan");
 }
 
+TEST(ModelCoverage, DoesNotJudgeHolesTheLadderHidesEdgeOn) {
+  const Model model = ladder_model();
+  // Edge on: the sensor looks along the rungs, the near rail hides the rest.
+  const Eigen::Matrix4d edge_on = facing_pose(3.0, 0.0, 0, -1.2);
+  PointCloud rail_side = visible_scan(model, edge_on);
+  for (double z = -1.2; z < 1.8; z += 0.02)  // and clutter right behind it, where the holes are
+    for (double x = 3.05; x < 3.4; x += 0.02) rail_side.points.emplace_back(x, 0.0, z);
+  Params params;
+  const auto out = run("verification.model_coverage", params,
+                       {{"model", Value::cloud_with_normals(model.cloud)}, {"scene", Value::of(rail_side)}, {"pose", Value::of(Pose{edge_on})}});
+  const std::string reason = out.at("reason").get<std::string>();
+  EXPECT_NE(reason.find("holes not judged"), std::string::npos) << reason;
+  // Face on, the same kind of clutter in the holes is judged and refused.
+  const Eigen::Matrix4d face_on = facing_pose(3.0, 0.0, 90, -1.2);
+  PointCloud filled = visible_scan(model, face_on);
+  for (double z = -1.2; z < 1.8; z += 0.01)
+    for (double y = -0.2; y < 0.2; y += 0.01) filled.points.emplace_back(3.0, y, z);
+  const auto refused = run("verification.model_coverage", params,
+                           {{"model", Value::cloud_with_normals(model.cloud)}, {"scene", Value::of(filled)}, {"pose", Value::of(Pose{face_on})}});
+  EXPECT_FALSE(refused.at("found").get<bool>());
+  EXPECT_NE(refused.at("reason").get<std::string>().find("0 hidden by the model"), std::string::npos) << refused.at("reason").get<std::string>();
+}
+
 TEST(SelectPose, PrefersThePreferredWhenGiven) {
   Pose a, b;
   a.matrix(0, 3) = 1;
