@@ -12,6 +12,7 @@
 #include <pcl/registration/icp.h>
 #include <pcl/search/kdtree.h>
 
+#include "../common/depth_buffer.hpp"
 #include "../common/pcl_conversions.hpp"
 #include "batch_correspondences.hpp"
 #include "../common/visible_model.hpp"
@@ -87,16 +88,26 @@ class IcpCloud : public Node {
       }
       return source;
     };
-    // Share of the visible side with a scene point within `distance`.
+    // Share of the visible side with a scene point within `distance`,
+    // counting only what the model does not hide itself: seen edge on, the
+    // far rail and the rungs behind the near rail are in no scan, and
+    // counting them would make every yaw look alike.
     const auto inlier_share = [&](const Eigen::Matrix4d& T, double distance) {
       const auto source = source_at(T);
       if (source->empty()) return 0.0;
+      std::vector<Eigen::Vector3f> points;
+      for (const auto& p : source->points) points.push_back(p.getVector3fMap());
+      const DepthBuffer depth(points, 0.03 / std::max(0.1, T.topRightCorner<3, 1>().norm()));
+      pcl::PointCloud<pcl::PointNormal> seen;
+      for (const auto& p : source->points)
+        if (!depth.hidden(p.getVector3fMap(), 0.05f)) seen.push_back(p);
+      if (seen.empty()) return 0.0;
       std::vector<pcl::Indices> nearest;
       std::vector<std::vector<float>> squared;
-      batch_index->nearestKSearch(*source, pcl::Indices(), 1, nearest, squared);
+      batch_index->nearestKSearch(seen, pcl::Indices(), 1, nearest, squared);
       std::size_t inliers = 0;
       for (const auto& d : squared) inliers += !d.empty() && d[0] <= distance * distance;
-      return static_cast<double>(inliers) / static_cast<double>(source->size());
+      return static_cast<double>(inliers) / static_cast<double>(seen.size());
     };
     if (target->size() >= 10) {
       for (double distance : distances_) {
