@@ -1,12 +1,18 @@
 // filters.remove_outliers: the paper's noise removal (section 2.2.2), by
 // PCL's StatisticalOutlierRemoval (points whose mean distance to their k
-// neighbours is far above the cloud's) or RadiusOutlierRemoval.
+// neighbours is far above the cloud's) or by counting neighbours within a
+// radius: `radius` asks FLANN for every point's neighbours in one batch
+// (see common/nearest_distances.hpp for why), `radius_pcl` is PCL's
+// RadiusOutlierRemoval, one query per point, with the same result.
 //
 //   - id: denoise
 //     type: filters.remove_outliers
 //     params: {method: statistical, k: 20, stddev: 1.0}
 #include <pcl/filters/radius_outlier_removal.h>
 #include <pcl/filters/statistical_outlier_removal.h>
+
+#include <pcl/search/flann_search.h>
+#include <pcl/search/impl/flann_search.hpp>
 
 #include "../common/cloud_ops.hpp"
 #include "../common/pcl_conversions.hpp"
@@ -21,7 +27,7 @@ class RemoveOutliers : public Node {
     Contract c("filters.remove_outliers", "Removes isolated points (PCL statistical or radius outlier removal).");
     c.input("in", PortType::Cloud, "the cloud");
     c.output("out", PortType::Cloud, "the inliers");
-    c.string("method", std::string("statistical"), "statistical or radius");
+    c.string("method", std::string("statistical"), "statistical, radius or radius_pcl (the same test by PCL, slower)");
     c.integer("k", 20, "statistical: neighbours per point").range(1, 10000);
     c.real("stddev", 1.0, "statistical: keep points within mean + stddev * sigma").range(0, 100);
     c.real("radius_m", 0.05, "radius: neighbourhood radius").range(0.0001, 100).with_unit("m");
@@ -31,8 +37,8 @@ class RemoveOutliers : public Node {
 
   void configure(const Params& p) override {
     method_ = p.string("method");
-    if (method_ != "statistical" && method_ != "radius")
-      throw std::invalid_argument("method must be statistical or radius, not '" + method_ + "'");
+    if (method_ != "statistical" && method_ != "radius" && method_ != "radius_pcl")
+      throw std::invalid_argument("method must be statistical, radius or radius_pcl, not '" + method_ + "'");
     k_ = static_cast<int>(p.integer("k"));
     stddev_ = p.real("stddev");
     radius_ = p.real("radius_m");
@@ -53,6 +59,16 @@ class RemoveOutliers : public Node {
       filter.setMeanK(std::min<int>(k_, static_cast<int>(cloud.size()) - 1 > 0 ? static_cast<int>(cloud.size()) - 1 : 1));
       filter.setStddevMulThresh(stddev_);
       filter.filter(kept);
+    } else if (method_ == "radius") {
+      // As PCL: a point stays when it has min_neighbours others within the
+      // radius (the search counts the point itself, hence the + 1).
+      pcl::search::FlannSearch<pcl::PointXYZ> index(false);
+      index.setInputCloud(pcl_cloud);
+      std::vector<pcl::Indices> neighbours;
+      std::vector<std::vector<float>> squared;
+      index.radiusSearch(*pcl_cloud, pcl::Indices(), radius_, neighbours, squared, static_cast<unsigned>(min_neighbours_ + 1));
+      for (std::size_t i = 0; i < cloud.size(); ++i)
+        if (static_cast<int>(neighbours[i].size()) > min_neighbours_) kept.push_back(static_cast<int>(i));
     } else {
       pcl::RadiusOutlierRemoval<pcl::PointXYZ> filter;
       filter.setInputCloud(pcl_cloud);

@@ -147,12 +147,32 @@ TEST(RemoveOutliers, RemovesIsolatedPointsBothWays) {
   PointCloud cloud;
   const std::size_t ladder = add_ladder_front(cloud);
   for (int i = 0; i < 20; ++i) cloud.points.emplace_back(5.0 + i, 3.0, 1.0);  // one point a metre
-  for (const char* method : {"statistical", "radius"}) {
+  for (const char* method : {"statistical", "radius", "radius_pcl"}) {
     Params params;
     params.set("method", std::string(method));
     const PointCloud kept = run("filters.remove_outliers", params, cloud).at("out").get<PointCloud>();
     EXPECT_GE(count_near_x(kept, 2.0, 0.01), count_near_x(cloud, 2.0, 0.01) * 99 / 100) << method;  // the ladder stays
     EXPECT_LE(kept.size(), ladder) << method;                                                      // the strays go
+  }
+}
+
+TEST(RemoveOutliers, BatchRadiusTestKeepsWhatPclKeeps) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(0.f, 2.f);
+  PointCloud cloud;
+  for (int i = 0; i < 3000; ++i) cloud.points.emplace_back(u(rng), u(rng), 0.2f * u(rng));
+  for (int min_neighbours : {1, 3, 6}) {
+    Params params;
+    params.set("method", std::string("radius"));
+    params.set("radius_m", 0.06);
+    params.set("min_neighbours", std::int64_t{min_neighbours});
+    const PointCloud batch = run("filters.remove_outliers", params, cloud).at("out").get<PointCloud>();
+    params.set("method", std::string("radius_pcl"));
+    const PointCloud pcl = run("filters.remove_outliers", params, cloud).at("out").get<PointCloud>();
+    ASSERT_EQ(batch.size(), pcl.size()) << min_neighbours;
+    EXPECT_LT(batch.size(), cloud.size());
+    EXPECT_GT(batch.size(), 0u);
+    for (std::size_t i = 0; i < batch.size(); ++i) EXPECT_EQ(batch.points[i], pcl.points[i]);
   }
 }
 

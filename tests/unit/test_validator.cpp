@@ -132,7 +132,7 @@ TEST(Validator, ConfigureRejectionsOfThePlugins) {
   const std::vector<Case> cases{
       {"io.write_cloud", {{"path", std::string("x.pcd")}, {"format", std::string("zip")}},
        "format must be binary, binary_compressed or ascii, not 'zip'"},
-      {"filters.remove_outliers", {{"method", std::string("median")}}, "method must be statistical or radius, not 'median'"},
+      {"filters.remove_outliers", {{"method", std::string("median")}}, "method must be statistical, radius or radius_pcl, not 'median'"},
       {"io.read_model", {{"path", std::string("m.stl")}, {"symmetry", std::string("mirror")}},
        "symmetry must be half_turn_z or none, not 'mirror'"},
       {"registration.icp_cloud", {{"distances_m", std::vector<double>{}}}, "distances_m needs at least one distance"},
