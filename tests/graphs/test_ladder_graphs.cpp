@@ -88,10 +88,20 @@ RunOutcome run_ladder_graph(const std::string& scan_path, int threads) {
   return {result.output(graph, "found").get<bool>(), result.output(graph, "pose").get<Pose>().matrix,
           result.output(graph, "reason").get<std::string>()};
 }
+
+// Simulates a scene written in YAML, writes its scan and runs ladder.yaml on it.
+RunOutcome run_ladder_graph_on_scene(const std::string& scene_yaml, const std::string& name) {
+  const sim::Scene scene = sim::parse_scene(scene_yaml, name + ".yaml");
+  const std::string dir = test::temporary_dir("graph_" + name);
+  Params write;
+  write.set("path", dir + "/scan.pcd");
+  run_single_node(test::registry(), "io.write_cloud", write, {{"in", Value::of(sim::simulate_scan(scene).cloud)}});
+  return run_ladder_graph(dir + "/scan.pcd", 2);
+}
 }  // namespace
 
 TEST(LadderGraph, SaysFoundFalseForARoomWithoutALadder) {
-  const sim::Scene scene = sim::parse_scene(R"(name: empty
+  const RunOutcome outcome = run_ladder_graph_on_scene(R"(name: empty
 seed: 3
 room: {x_m: [-2, 5], y_m: [-3, 3]}
 objects:
@@ -100,12 +110,7 @@ objects:
   - {type: pipe, from_m: [2, -2, 0.1], to_m: [2, -2, 2.5], radius_m: 0.05}
   - {type: box, center_m: [3.5, 1.5, 1.0], size_m: [0.5, 0.05, 2.0]}
 )",
-                                            "empty.yaml");
-  const std::string dir = test::temporary_dir("graph_empty");
-  Params write;
-  write.set("path", dir + "/scan.pcd");
-  run_single_node(test::registry(), "io.write_cloud", write, {{"in", Value::of(sim::simulate_scan(scene).cloud)}});
-  const RunOutcome outcome = run_ladder_graph(dir + "/scan.pcd", 2);
+                                                       "empty");
   EXPECT_FALSE(outcome.found) << outcome.reason;
   EXPECT_FALSE(outcome.reason.empty());
 }
@@ -113,7 +118,7 @@ objects:
 // Edge on, a ladder shows one rail: upright posts and pipes are what a lone
 // rail hypothesis could mistake for it, and verification must refuse them.
 TEST(LadderGraph, SaysFoundFalseForUprightPosts) {
-  const sim::Scene scene = sim::parse_scene(R"(name: posts
+  const RunOutcome outcome = run_ladder_graph_on_scene(R"(name: posts
 seed: 4
 room: {x_m: [-2.5, 6.5], y_m: [-3, 3]}
 objects:
@@ -122,12 +127,7 @@ objects:
   - {type: box, center_m: [4.5, 1.5, 1.5], size_m: [0.05, 0.05, 3.0], yaw_deg: 31}
   - {type: box, center_m: [5.0, -0.5, 1.0], size_m: [0.05, 0.1, 2.0], yaw_deg: 11}
 )",
-                                            "posts.yaml");
-  const std::string dir = test::temporary_dir("graph_posts");
-  Params write;
-  write.set("path", dir + "/scan.pcd");
-  run_single_node(test::registry(), "io.write_cloud", write, {{"in", Value::of(sim::simulate_scan(scene).cloud)}});
-  const RunOutcome outcome = run_ladder_graph(dir + "/scan.pcd", 2);
+                                                       "posts");
   EXPECT_FALSE(outcome.found) << outcome.reason;
 }
 
@@ -136,19 +136,14 @@ objects:
 // its own holes, plane removal and coverage must.
 TEST(LadderGraph, SaysFoundFalseForPlanksAtAnyAngle) {
   for (int yaw : {0, 60, 88}) {
-    const sim::Scene scene = sim::parse_scene(R"(name: plank
+    const RunOutcome outcome = run_ladder_graph_on_scene(R"(name: plank
 seed: 5
 room: {x_m: [-2.5, 7], y_m: [-3, 3]}
 objects:
   - {type: box, center_m: [2.5, 0.3, 1.4], size_m: [0.03, 0.5, 2.8], yaw_deg: )" + std::to_string(yaw) + R"(}
   - {type: box, center_m: [4.5, -1.0, 1.5], size_m: [0.03, 0.48, 3.0], yaw_deg: )" + std::to_string(yaw + 5) + R"(}
 )",
-                                              "plank.yaml");
-    const std::string dir = test::temporary_dir("graph_plank_" + std::to_string(yaw));
-    Params write;
-    write.set("path", dir + "/scan.pcd");
-    run_single_node(test::registry(), "io.write_cloud", write, {{"in", Value::of(sim::simulate_scan(scene).cloud)}});
-    const RunOutcome outcome = run_ladder_graph(dir + "/scan.pcd", 2);
+                                                         "plank_" + std::to_string(yaw));
     EXPECT_FALSE(outcome.found) << "yaw " << yaw << ": " << outcome.reason;
   }
 }
