@@ -41,6 +41,11 @@ class IcpCloud : public Node {
     c.boolean("symmetric", false,
               "PCL's symmetric point-to-plane objective (model and scene normals both), instead of the scene's normals "
               "alone: noisy scans give noisy scene normals");
+    c.real("min_facing_cosine", 0.05,
+           "fit a model point when its normal faces the sensor at least this much (cosine): a surface seen at a "
+           "grazing angle, like a rail's side, is barely sampled by a scan, and fitting it pulls the model forward "
+           "(docs/results.md: 0.3 trades two found ladders in 93 for 0.7 mm of median error)")
+        .range(-1, 1);
     c.boolean("keep_better", true,
               "keep the starting pose when more of the visible model lies within the last distance of the scene there "
               "than at the refined pose");
@@ -55,6 +60,7 @@ class IcpCloud : public Node {
     snap_ = p.boolean("snap_to_floor");
     max_source_points_ = static_cast<std::size_t>(p.integer("max_source_points"));
     keep_better_ = p.boolean("keep_better");
+    min_facing_cosine_ = static_cast<float>(p.real("min_facing_cosine"));
     symmetric_ = p.boolean("symmetric");
   }
 
@@ -76,7 +82,7 @@ class IcpCloud : public Node {
     // sampled mesh lists its points in random order, so a stride is a
     // uniform subset.
     const auto source_at = [&](const Eigen::Matrix4d& T) {
-      const PosedPoints visible = visible_model_points(model, T);
+      const PosedPoints visible = visible_model_points(model, T, min_facing_cosine_);
       auto source = pcl::make_shared<pcl::PointCloud<pcl::PointNormal>>();
       const std::size_t stride =
           max_source_points_ > 0 ? std::max<std::size_t>(1, (visible.points.size() + max_source_points_ - 1) / max_source_points_) : 1;
@@ -159,6 +165,7 @@ class IcpCloud : public Node {
   bool snap_ = true;
   std::size_t max_source_points_ = 0;
   bool keep_better_ = true, symmetric_ = false;
+  float min_facing_cosine_ = 0.05f;
 };
 
 }  // namespace
