@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "cloud_ops.hpp"
+#include "cluster_tolerance.hpp"
 #include "euclidean_clusters.hpp"
 #include "point_shape.hpp"
 
@@ -18,10 +19,10 @@ struct ClusterFilterResult {
 
 // `remove(cluster, shape)` says whether a cluster goes.
 template <class Remove>
-ClusterFilterResult filter_clusters(const PointCloud& cloud, double tolerance_m, double tolerance_per_m, Remove remove) {
+ClusterFilterResult filter_clusters(const PointCloud& cloud, const ClusterTolerance& tolerance, Remove remove) {
   ClusterFilterResult result;
   std::vector<int> kept;
-  for (const auto& cluster : euclidean_clusters(cloud, tolerance_m, 1, tolerance_per_m)) {
+  for (const auto& cluster : euclidean_clusters(cloud, tolerance.m, 1, tolerance.per_m)) {
     const PointShape shape = point_shape(cloud.points, cluster);
     if (remove(cluster, shape)) {
       ++result.removed;

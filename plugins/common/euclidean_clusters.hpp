@@ -43,7 +43,8 @@ inline std::vector<std::vector<int>> batch_clusters(const PointCloud& cloud, dou
   for (std::size_t i = 0; i < n; ++i) range[i] = cloud.points[i].cast<double>().norm();
   std::vector<int> by_radius(n);
   std::iota(by_radius.begin(), by_radius.end(), 0);
-  std::sort(by_radius.begin(), by_radius.end(), [&](int a, int b) { return range[a] < range[b] || (range[a] == range[b] && a < b); });
+  if (tolerance_per_m > 0)  // a fixed tolerance is one batch, in any order
+    std::sort(by_radius.begin(), by_radius.end(), [&](int a, int b) { return range[a] < range[b] || (range[a] == range[b] && a < b); });
   std::vector<std::vector<int>> neighbours(n);
   for (std::size_t first = 0; first < n;) {
     const double radius = link_distance(range[by_radius[first]]) * 1.25;
@@ -105,7 +106,7 @@ inline std::vector<std::vector<int>> pcl_clusters(const PointCloud& cloud, doubl
 enum class Clustering { batch, pcl };
 
 // `pcl` is PCL's EuclideanClusterExtraction (fixed tolerance only), kept to
-// check the batch version against (tests/unit) and to time it (benchmarks).
+// check the batch version against (tests/plugin_internals).
 inline std::vector<std::vector<int>> euclidean_clusters(const PointCloud& cloud, double tolerance_m, int min_size = 1,
                                                         double tolerance_per_m = 0, Clustering how = Clustering::batch) {
   if (cloud.size() == 0) return {};

@@ -25,15 +25,26 @@ class NearestDistances {
     empty_ = !cloud || cloud->empty();
   }
 
-  // Infinity for every query when the cloud is empty.
-  std::vector<float> squared(const pcl::PointCloud<Point>& queries) const {
-    std::vector<float> out(queries.size(), std::numeric_limits<float>::infinity());
-    if (empty_ || queries.empty()) return out;
-    std::vector<pcl::Indices> nearest;
+  // For each query (the points of `queries` listed in `which`, or all of
+  // them when it is empty): the index of its nearest neighbour in the cloud
+  // and the squared distance to it; -1 and infinity when the cloud is empty.
+  void nearest(const pcl::PointCloud<Point>& queries, const pcl::Indices& which, std::vector<int>& index,
+               std::vector<float>& squared) const {
+    const std::size_t n = which.empty() ? queries.size() : which.size();
+    index.assign(n, -1);
+    squared.assign(n, std::numeric_limits<float>::infinity());
+    if (empty_ || n == 0) return;
+    std::vector<pcl::Indices> found;
     std::vector<std::vector<float>> distances;
-    index_.nearestKSearch(queries, pcl::Indices(), 1, nearest, distances);
-    for (std::size_t k = 0; k < distances.size(); ++k)
-      if (!distances[k].empty()) out[k] = distances[k][0];
+    index_.nearestKSearch(queries, which, 1, found, distances);
+    for (std::size_t k = 0; k < n; ++k)
+      if (!found[k].empty()) index[k] = found[k][0], squared[k] = distances[k][0];
+  }
+
+  std::vector<float> squared(const pcl::PointCloud<Point>& queries) const {
+    std::vector<int> index;
+    std::vector<float> out;
+    nearest(queries, pcl::Indices(), index, out);
     return out;
   }
 

@@ -25,9 +25,7 @@ class RemoveLargeClusters : public Node {
     c.optional_input("noise_sigma", PortType::Scalar, "measured range noise: widens max_thickness_m by 3.3 sigma (NaN: none)");
     c.output("out", PortType::Cloud, "the points of the clusters kept");
     c.output("removed", PortType::Integer, "clusters removed");
-    c.real("tolerance_m", 0.05, "Euclidean cluster distance").range(0.001, 10).with_unit("m");
-    c.real("tolerance_per_m", 0, "... widened to this much per metre of range, where scan lines thin out (0: fixed)")
-        .range(0, 1).with_unit("m/m");
+    ClusterTolerance::declare(c, 0.05);
     c.real("max_thickness_m", 0.10,
            "a cluster is non-planar when it is thicker than this across its best-fit plane (twice the 90th percentile distance)")
         .range(0, 100).with_unit("m");
@@ -36,8 +34,7 @@ class RemoveLargeClusters : public Node {
   }
 
   void configure(const Params& p) override {
-    tolerance_ = p.real("tolerance_m");
-    tolerance_per_m_ = p.real("tolerance_per_m");
+    tolerance_ = ClusterTolerance::read(p);
     max_thickness_ = p.real("max_thickness_m");
     min_extent_ = p.real("min_extent_m");
   }
@@ -47,7 +44,7 @@ class RemoveLargeClusters : public Node {
     double max_thickness = max_thickness_;
     if (context.has_input("noise_sigma") && std::isfinite(context.input<double>("noise_sigma")))
       max_thickness += 3.3 * context.input<double>("noise_sigma");  // both 90th percentiles of the noise
-    auto result = filter_clusters(cloud, tolerance_, tolerance_per_m_, [&](const std::vector<int>& cluster, const PointShape& shape) {
+    auto result = filter_clusters(cloud, tolerance_, [&](const std::vector<int>& cluster, const PointShape& shape) {
       const bool non_planar = robust_thickness(cloud.points, cluster, shape) > max_thickness;
       const bool large = shape.extent[0] >= min_extent_;
       return non_planar && large && cluster.size() >= 3;
@@ -57,7 +54,8 @@ class RemoveLargeClusters : public Node {
   }
 
  private:
-  double tolerance_ = 0.05, tolerance_per_m_ = 0, max_thickness_ = 0.10, min_extent_ = 0.3;
+  ClusterTolerance tolerance_;
+  double max_thickness_ = 0.10, min_extent_ = 0.3;
 };
 
 }  // namespace

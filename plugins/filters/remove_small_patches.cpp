@@ -20,9 +20,7 @@ class RemoveSmallPatches : public Node {
     c.input("in", PortType::Cloud, "the cloud");
     c.output("out", PortType::Cloud, "the points of the clusters kept");
     c.output("removed", PortType::Integer, "clusters removed");
-    c.real("tolerance_m", 0.05, "Euclidean cluster distance").range(0.001, 10).with_unit("m");
-    c.real("tolerance_per_m", 0, "... widened to this much per metre of range, where scan lines thin out (0: fixed)")
-        .range(0, 1).with_unit("m/m");
+    ClusterTolerance::declare(c, 0.05);
     // A ladder a robot climbs is well over a metre long; box faces are not.
     c.real("min_extent_m", 1.0, "clusters whose longest side is shorter are removed").range(0, 100).with_unit("m");
     c.integer("min_points", 30, "clusters with fewer points are removed").range(1, 1e9);
@@ -30,15 +28,14 @@ class RemoveSmallPatches : public Node {
   }
 
   void configure(const Params& p) override {
-    tolerance_ = p.real("tolerance_m");
-    tolerance_per_m_ = p.real("tolerance_per_m");
+    tolerance_ = ClusterTolerance::read(p);
     min_extent_ = p.real("min_extent_m");
     min_points_ = static_cast<std::size_t>(p.integer("min_points"));
   }
 
   void process(ProcessContext& context) override {
     const auto& cloud = context.input<PointCloud>("in");
-    auto result = filter_clusters(cloud, tolerance_, tolerance_per_m_, [&](const std::vector<int>& cluster, const PointShape& shape) {
+    auto result = filter_clusters(cloud, tolerance_, [&](const std::vector<int>& cluster, const PointShape& shape) {
       return cluster.size() < min_points_ || shape.extent[0] < min_extent_;
     });
     context.output("out", std::move(result.kept));
@@ -46,7 +43,8 @@ class RemoveSmallPatches : public Node {
   }
 
  private:
-  double tolerance_ = 0.05, tolerance_per_m_ = 0, min_extent_ = 1.0;
+  ClusterTolerance tolerance_;
+  double min_extent_ = 1.0;
   std::size_t min_points_ = 30;
 };
 

@@ -7,10 +7,10 @@
 #pragma once
 
 #include <pcl/registration/correspondence_estimation.h>
-#include <pcl/search/flann_search.h>
-#include <pcl/search/impl/flann_search.hpp>
 
 #include <memory>
+
+#include "../common/nearest_distances.hpp"
 
 namespace ladderflow {
 
@@ -19,30 +19,29 @@ class BatchCorrespondences : public pcl::registration::CorrespondenceEstimation<
  public:
   using Base = pcl::registration::CorrespondenceEstimation<Point, Point, float>;
   using BasePtr = typename pcl::registration::CorrespondenceEstimationBase<Point, Point, float>::Ptr;
-  using Index = pcl::search::FlannSearch<Point>;
 
-  explicit BatchCorrespondences(std::shared_ptr<Index> target_index) : index_(std::move(target_index)) {}
+  explicit BatchCorrespondences(std::shared_ptr<const NearestDistances<Point>> target) : target_(std::move(target)) {}
 
   void determineCorrespondences(pcl::Correspondences& correspondences, double max_distance) override {
     correspondences.clear();
-    if (!this->input_ || !index_) return;
-    const pcl::Indices all = this->indices_ ? *this->indices_ : pcl::Indices();
-    std::vector<pcl::Indices> nearest;
-    std::vector<std::vector<float>> squared;
-    index_->nearestKSearch(*this->input_, all, 1, nearest, squared);
+    if (!this->input_ || !target_) return;
+    const pcl::Indices which = this->indices_ ? *this->indices_ : pcl::Indices();
+    std::vector<int> nearest;
+    std::vector<float> squared;
+    target_->nearest(*this->input_, which, nearest, squared);
     const double max_squared = max_distance * max_distance;
     correspondences.reserve(nearest.size());
     for (std::size_t k = 0; k < nearest.size(); ++k) {
-      if (nearest[k].empty() || squared[k][0] > max_squared) continue;
-      const int source = all.empty() ? static_cast<int>(k) : all[k];
-      correspondences.emplace_back(source, nearest[k][0], squared[k][0]);
+      if (nearest[k] < 0 || squared[k] > max_squared) continue;
+      const int source = which.empty() ? static_cast<int>(k) : which[k];
+      correspondences.emplace_back(source, nearest[k], squared[k]);
     }
   }
 
   BasePtr clone() const override { return pcl::make_shared<BatchCorrespondences>(*this); }
 
  private:
-  std::shared_ptr<Index> index_;
+  std::shared_ptr<const NearestDistances<Point>> target_;
 };
 
 }  // namespace ladderflow

@@ -73,11 +73,10 @@ class IcpCloud : public Node {
     bool converged = false;
     const auto target = pcl_bridge::to_pcl_normals(scene);
     // One k-d tree for every stage and for judging the result, queried a
-    // cloud at a time (batch_correspondences.hpp). PCL's ICP wants a search
+    // cloud at a time (nearest_distances.hpp). PCL's ICP wants a search
     // object of its own kind; marked as built, it is never used.
     auto unused_tree = pcl::make_shared<pcl::search::KdTree<pcl::PointNormal>>();
-    auto batch_index = std::make_shared<pcl::search::FlannSearch<pcl::PointNormal>>();
-    if (target->size() >= 10) batch_index->setInputCloud(target);
+    const auto target_index = std::make_shared<const NearestDistances<pcl::PointNormal>>(target);
     // The visible side for a pose, in the sensor frame, every k-th point: a
     // sampled mesh lists its points in random order, so a stride is a
     // uniform subset.
@@ -108,11 +107,8 @@ class IcpCloud : public Node {
       for (const auto& p : source->points)
         if (!depth.hidden(p.getVector3fMap(), 0.05f)) seen.push_back(p);
       if (seen.empty()) return 0.0;
-      std::vector<pcl::Indices> nearest;
-      std::vector<std::vector<float>> squared;
-      batch_index->nearestKSearch(seen, pcl::Indices(), 1, nearest, squared);
       std::size_t inliers = 0;
-      for (const auto& d : squared) inliers += !d.empty() && d[0] <= distance * distance;
+      for (float d : target_index->squared(seen)) inliers += d <= distance * distance;
       return static_cast<double>(inliers) / static_cast<double>(seen.size());
     };
     if (target->size() >= 10) {
@@ -124,7 +120,7 @@ class IcpCloud : public Node {
         icp.setInputSource(source);
         icp.setInputTarget(target);
         icp.setSearchMethodTarget(unused_tree, true);
-        icp.setCorrespondenceEstimation(pcl::make_shared<BatchCorrespondences<pcl::PointNormal>>(batch_index));
+        icp.setCorrespondenceEstimation(pcl::make_shared<BatchCorrespondences<pcl::PointNormal>>(target_index));
         icp.setUseSymmetricObjective(symmetric_);
         icp.setMaxCorrespondenceDistance(distance);
         icp.setMaximumIterations(iterations_);

@@ -35,6 +35,7 @@
 #include <optional>
 
 
+#include "../common/cluster_tolerance.hpp"
 #include "../common/euclidean_clusters.hpp"
 #include "../common/nearest_distances.hpp"
 #include "../common/point_shape.hpp"
@@ -132,9 +133,7 @@ class LadderAxis : public Node {
     c.output("score", PortType::Scalar, "its score: shape, times the share of the visible model the candidates confirm");
     c.output("found", PortType::Boolean, "whether any cluster fits");
     c.output("hypotheses", PortType::Integer, "hypotheses made");
-    c.real("tolerance_m", 0.06, "Euclidean cluster distance").range(0.001, 10).with_unit("m");
-    c.real("tolerance_per_m", 0, "... widened to this much per metre of range, where scan lines thin out (0: fixed)")
-        .range(0, 1).with_unit("m/m");
+    ClusterTolerance::declare(c, 0.06);
     c.integer("min_points", 40, "smallest cluster considered").range(3, 1e9);
     c.real("max_lean_deg", 30, "largest angle between the ladder's long axis and up (gravity prior)").range(0, 90).with_unit("deg");
     c.real("width_tolerance", 0.35, "relative difference allowed between a cluster's (or a rail pair's) width and the model's").range(0, 10);
@@ -146,8 +145,7 @@ class LadderAxis : public Node {
   }
 
   void configure(const Params& p) override {
-    tolerance_ = p.real("tolerance_m");
-    tolerance_per_m_ = p.real("tolerance_per_m");
+    tolerance_ = ClusterTolerance::read(p);
     min_points_ = static_cast<int>(p.integer("min_points"));
     max_lean_ = p.real("max_lean_deg") * M_PI / 180.0;
     width_tolerance_ = p.real("width_tolerance");
@@ -167,7 +165,7 @@ class LadderAxis : public Node {
     std::vector<Upright> uprights;
     for (const PointCloud* source : {&cloud, planar}) {
       if (!source) continue;
-      for (auto& c : euclidean_clusters(*source, tolerance_, min_points_, tolerance_per_m_))
+      for (auto& c : euclidean_clusters(*source, tolerance_.m, min_points_, tolerance_.per_m))
         if (auto u = upright_cluster(*source, std::move(c), max_lean_); u && u->height() >= min_height_fraction_ * size.height)
           uprights.push_back(std::move(*u));
     }
@@ -291,7 +289,8 @@ class LadderAxis : public Node {
   }
 
  private:
-  double tolerance_ = 0.06, tolerance_per_m_ = 0, max_lean_ = 0.5, width_tolerance_ = 0.35, min_height_fraction_ = 0.3;
+  ClusterTolerance tolerance_;
+  double max_lean_ = 0.5, width_tolerance_ = 0.35, min_height_fraction_ = 0.3;
   double max_overreach_ = 0.6, max_rail_angle_ = 0.17;
   int min_points_ = 40;
   bool single_rails_ = false;

@@ -16,6 +16,14 @@ using namespace ladderflow;
 
 namespace {
 
+// Writes a simulated scan where a graph can read it; returns its path.
+std::string write_scan(const PointCloud& cloud, const std::string& dir) {
+  Params write;
+  write.set("path", dir + "/scan.pcd");
+  run_single_node(test::registry(), "io.write_cloud", write, {{"in", Value::of(cloud)}});
+  return dir + "/scan.pcd";
+}
+
 struct Detection {
   bool found = false;
   eval::PoseError error;
@@ -24,12 +32,9 @@ struct Detection {
 Detection detect(const std::string& graph_file, const std::string& scene_file, const std::string& name) {
   const sim::Scene scene = sim::load_scene(test::source_dir() + "/scenes/" + scene_file);
   const sim::Scan scan = sim::simulate_scan(scene);
-  const std::string dir = test::temporary_dir("graph_" + name);
-  Params write;
-  write.set("path", dir + "/scan.pcd");
-  run_single_node(test::registry(), "io.write_cloud", write, {{"in", Value::of(scan.cloud)}});
+  const std::string scan_path = write_scan(scan.cloud, test::temporary_dir("graph_" + name));
   const auto graph = validate_graph(parse_graph_file(test::source_dir() + "/graphs/" + graph_file), test::registry(),
-                                    {{"scene", dir + "/scan.pcd"},
+                                    {{"scene", scan_path},
                                      {"model", test::source_dir() + "/data/models/ladder.stl"},
                                      {"seed", "1"}});
   Executor executor(graph);
@@ -92,11 +97,7 @@ RunOutcome run_ladder_graph(const std::string& scan_path, int threads) {
 // Simulates a scene written in YAML, writes its scan and runs ladder.yaml on it.
 RunOutcome run_ladder_graph_on_scene(const std::string& scene_yaml, const std::string& name) {
   const sim::Scene scene = sim::parse_scene(scene_yaml, name + ".yaml");
-  const std::string dir = test::temporary_dir("graph_" + name);
-  Params write;
-  write.set("path", dir + "/scan.pcd");
-  run_single_node(test::registry(), "io.write_cloud", write, {{"in", Value::of(sim::simulate_scan(scene).cloud)}});
-  return run_ladder_graph(dir + "/scan.pcd", 2);
+  return run_ladder_graph(write_scan(sim::simulate_scan(scene).cloud, test::temporary_dir("graph_" + name)), 2);
 }
 }  // namespace
 
@@ -173,11 +174,8 @@ ladders:
 )";
   const sim::Scene scene = sim::load_scene(dir + "/scene.yaml");
   const sim::Scan scan = sim::simulate_scan(scene);
-  Params write;
-  write.set("path", dir + "/scan.pcd");
-  run_single_node(test::registry(), "io.write_cloud", write, {{"in", Value::of(scan.cloud)}});
   const auto graph = validate_graph(parse_graph_file(test::source_dir() + "/graphs/ladder.yaml"), test::registry(),
-                                    {{"scene", dir + "/scan.pcd"}, {"model", dir + "/mine.ply"}});
+                                    {{"scene", write_scan(scan.cloud, dir)}, {"model", dir + "/mine.ply"}});
   Executor executor(graph);
   const RunResult result = executor.run();
   EXPECT_TRUE(result.output(graph, "found").get<bool>()) << result.output(graph, "reason").get<std::string>();
@@ -205,11 +203,8 @@ TEST(LadderGraph, RandomBenchmarkSubset) {
     std::ofstream(dir + "/scene.yaml") << sim::random_scene_yaml(options, index);
     const sim::Scene scene = sim::load_scene(dir + "/scene.yaml");
     const sim::Scan scan = sim::simulate_scan(scene);
-    Params write;
-    write.set("path", dir + "/scan.pcd");
-    run_single_node(test::registry(), "io.write_cloud", write, {{"in", Value::of(scan.cloud)}});
     const auto graph = validate_graph(parse_graph_file(test::source_dir() + "/graphs/ladder.yaml"), test::registry(),
-                                      {{"scene", dir + "/scan.pcd"}});
+                                      {{"scene", write_scan(scan.cloud, dir)}});
     Executor executor(graph);
     const RunResult result = executor.run();
     const bool found = result.output(graph, "found").get<bool>();

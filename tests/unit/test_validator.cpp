@@ -136,6 +136,8 @@ TEST(Validator, ConfigureRejectionsOfThePlugins) {
       {"io.read_model", {{"path", std::string("m.stl")}, {"symmetry", std::string("mirror")}},
        "symmetry must be half_turn_z or none, not 'mirror'"},
       {"registration.icp_cloud", {{"distances_m", std::vector<double>{}}}, "distances_m needs at least one distance"},
+      {"filters.remove_planes", {{"ransac", std::string("prosac")}}, "ransac must be pcl or own, not 'prosac'"},
+      {"geometry.box_from_pose", {{"follow_yaw", true}, {"follow_pose", true}}, "follow_yaw and follow_pose exclude each other"},
   };
   for (const auto& c : cases) {
     const NodeType* type = ladderflow::test::registry().find(c.type);
