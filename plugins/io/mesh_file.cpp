@@ -34,7 +34,8 @@ PointCloud sample_mesh(const pcl::PolygonMesh& mesh, std::size_t count, std::uin
     // Fan-triangulate polygons with more than three vertices.
     for (std::size_t k = 2; k < polygon.vertices.size(); ++k) {
       const auto i0 = polygon.vertices[0], i1 = polygon.vertices[k - 1], i2 = polygon.vertices[k];
-      if (i0 >= vertices.size() || i1 >= vertices.size() || i2 >= vertices.size())
+      const auto missing = [&](auto i) { return i < 0 || static_cast<std::size_t>(i) >= vertices.size(); };
+      if (missing(i0) || missing(i1) || missing(i2))
         throw std::runtime_error(path + ": a face refers to a vertex the file does not have");
       Triangle t{vertices[i0].getVector3fMap(), vertices[i1].getVector3fMap(), vertices[i2].getVector3fMap()};
       const double area = 0.5 * (t.b - t.a).cross(t.c - t.a).norm();

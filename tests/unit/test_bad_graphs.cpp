@@ -60,9 +60,10 @@ TEST_P(BadGraph, CliExitsTwoWithPosition) {
   const auto result = test::run_cli("validate '" + file.string() + "'");
   EXPECT_EQ(result.status, 2) << result.output;
   const std::string first = expectations(file).at(0);
-  if (std::isdigit(static_cast<unsigned char>(first[0])))
+  if (std::isdigit(static_cast<unsigned char>(first[0]))) {
     EXPECT_NE(result.output.find(file.string() + ":" + first.substr(0, first.find(' ') - 1)), std::string::npos)
         << result.output;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Corpus, BadGraph, ::testing::ValuesIn(corpus()),

@@ -174,8 +174,12 @@ TEST(ReadModel, BadFilesAreNamed) {
   const std::string dir = test::temporary_dir("bad_models");
   std::ofstream(dir + "/bad.stl") << "solid nothing\nendsolid\n";
   std::ofstream(dir + "/m.step") << "ISO-10303-21;\n";
+  std::ofstream(dir + "/dangling.ply") << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                          "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                                          "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n";
   for (const auto& [file, message] : std::vector<std::pair<std::string, std::string>>{
            {dir + "/bad.stl", "malformed or empty STL file"},
+           {dir + "/dangling.ply", "a face refers to a vertex the file does not have"},
            {dir + "/m.step", "unsupported model format '.step' (expected .stl, .ply, .obj or .pcd)"},
            {dir + "/none.obj", "no such file"}}) {
     Params params;
