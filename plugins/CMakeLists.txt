@@ -22,6 +22,7 @@ ladderflow_add_plugin(geometry SOURCES
 ladderflow_add_plugin(io SOURCES
   io/cloud_file.cpp
   io/pcd_header_check.cpp
+  io/ply_file.cpp
   io/read_cloud.cpp
   io/write_cloud.cpp
   io/mesh_file.cpp

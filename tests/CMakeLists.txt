@@ -16,6 +16,9 @@ add_executable(ladderflow_tests
   unit/test_cli.cpp
   unit/test_cli_tools.cpp
   unit/test_io.cpp
+  unit/test_cloud_files.cpp
+  # PCL-free, checked against what PCL reads (through io.read_cloud).
+  ${PROJECT_SOURCE_DIR}/plugins/io/ply_file.cpp
   unit/test_geometry_plugins.cpp
   unit/test_filter_plugins.cpp
   unit/test_feature_plugins.cpp

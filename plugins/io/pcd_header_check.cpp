@@ -1,5 +1,7 @@
 #include "pcd_header_check.hpp"
 
+#include "ascii_number.hpp"
+
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -8,6 +10,39 @@
 
 namespace ladderflow {
 
+namespace {
+
+// PCL's PCDReader reads a word as 0, a short row with zeros and a long one
+// as all zeros, and says nothing (or only on its console).
+std::string ascii_body_problem(std::istream& in, int line_number, std::size_t points,
+                               const std::vector<std::string>& value_names) {
+  std::string line, word;
+  std::size_t rows = 0;
+  while (rows < points && std::getline(in, line)) {
+    ++line_number;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    ++rows;
+    const std::string at = "line " + std::to_string(line_number) + " (point " + std::to_string(rows) + "): ";
+    const char* cursor = line.c_str();
+    double value = 0;
+    for (const std::string& field : value_names) {
+      if (next_ascii_number(cursor, value, word)) continue;
+      if (word.empty())
+        return at + "too few values: none for field '" + field + "' (the header declares " +
+               std::to_string(value_names.size()) + " a point)";
+      return at + "'" + word.substr(0, 40) + "' is not a number (field '" + field + "')";
+    }
+    if (next_ascii_number(cursor, value, word) || !word.empty())
+      return at + "more values than the " + std::to_string(value_names.size()) + " a point has by its header";
+  }
+  if (rows < points)
+    return "the file is truncated: it ends after " + std::to_string(rows) + " of the " + std::to_string(points) +
+           " points its header declares";
+  return "";
+}
+
+}  // namespace
+
 std::string pcd_header_problem(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return "cannot open the file";
@@ -15,7 +50,9 @@ std::string pcd_header_problem(const std::string& path) {
   std::string line;
   std::size_t header_bytes = 0;
   bool data_seen = false;
+  int line_number = 0;
   for (int n = 0; n < 64 && std::getline(in, line); ++n) {
+    ++line_number;
     header_bytes += line.size() + 1;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty() || line[0] == '#') continue;
@@ -45,12 +82,14 @@ std::string pcd_header_problem(const std::string& path) {
   if (data != "ascii" && data != "binary" && data != "binary_compressed")
     return "unknown PCD DATA encoding '" + data + "'";
   std::size_t point_bytes = 0, points = 0;
+  std::vector<std::string> value_names;  // a row's values, a field of COUNT n giving n
   try {
     for (std::size_t i = 0; i < n_fields; ++i) {
       const std::size_t size = std::stoul(fields["SIZE"][i]);
       const std::size_t count = fields.count("COUNT") ? std::stoul(fields["COUNT"][i]) : 1;
       if (size != 1 && size != 2 && size != 4 && size != 8) return "the PCD header has a field SIZE of " + fields["SIZE"][i];
       point_bytes += size * count;
+      for (std::size_t k = 0; k < count && value_names.size() < 100000; ++k) value_names.push_back(fields["FIELDS"][i]);
     }
     points = std::stoul(fields["POINTS"][0]);
   } catch (const std::exception&) {
@@ -63,6 +102,7 @@ std::string pcd_header_problem(const std::string& path) {
              std::to_string(points * point_bytes) + " bytes) but " + std::to_string(file_bytes - header_bytes) +
              " bytes follow it";
   }
+  if (data == "ascii") return ascii_body_problem(in, line_number, points, value_names);
   return "";
 }
 
