@@ -17,6 +17,7 @@ add_executable(ladderflow_tests
   unit/test_cli_tools.cpp
   unit/test_io.cpp
   unit/test_cloud_files.cpp
+  unit/test_pcd_files.cpp
   # PCL-free, checked against what PCL reads (through io.read_cloud).
   ${PROJECT_SOURCE_DIR}/plugins/io/ply_file.cpp
   unit/test_geometry_plugins.cpp
