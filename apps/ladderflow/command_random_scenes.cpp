@@ -11,11 +11,17 @@
 namespace ladderflow::cli {
 
 int command_random_scenes(const Args& args) {
-  const auto line = parse_command_line(args, {"out", "count", "seed", "no-ladder-fraction", "plugin-path"}, {"help", "no-scans"});
+  const auto line = parse_command_line(args, {"out", "count", "seed", "no-ladder-fraction", "variety", "plugin-path"},
+                                       {"help", "no-scans"});
   if (line.flag("help") || !line.positionals.empty()) {
-    std::cout << "usage: ladderflow random-scenes --out DIR [--count N] [--seed S] [--no-ladder-fraction F] [--no-scans]\n"
+    std::cout << "usage: ladderflow random-scenes --out DIR [--count N] [--seed S] [--no-ladder-fraction F]\n"
+                 "                                [--variety default|real] [--no-scans]\n"
                  "Writes the seeded random benchmark set: N scene files (DIR/random_###.yaml)\n"
-                 "and, unless --no-scans, their scans and truth files beside them.\n";
+                 "and, unless --no-scans, their scans and truth files beside them.\n"
+                 "--variety real draws sensor attitudes (tilt bins 0, 10, 20, 30, 45 deg in turn),\n"
+                 "the line scanner or a spinning lidar, and free-standing ladders or ladders fixed\n"
+                 "to a flat wall or inside a round tower; default: the level line scanner and\n"
+                 "free-standing ladders (the set docs/results.md measures).\n";
     return line.flag("help") ? 0 : 2;
   }
   const std::string out = line.option("out");
@@ -31,6 +37,9 @@ int command_random_scenes(const Args& args) {
   }
   if (options.no_ladder_fraction < 0 || options.no_ladder_fraction > 1)
     throw UsageError("--no-ladder-fraction takes a number from 0 to 1, not '" + fraction + "'");
+  const std::string variety = line.option("variety", "default");
+  if (variety == "real") options.variety = sim::SceneVariety::Real;
+  else if (variety != "default") throw UsageError("--variety takes default or real, not '" + variety + "'");
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
   if (!std::filesystem::is_directory(out)) throw UsageError(out + ": cannot create the output folder");

@@ -12,8 +12,10 @@ int command_simulate(const Args& args) {
   const auto line = parse_command_line(args, {"out", "plugin-path", "seed"}, {"help"});
   if (line.flag("help") || line.positionals.empty()) {
     std::cout << "usage: ladderflow simulate SCENE.yaml... --out DIR [--seed N]\n"
-                 "Ray casts each scene with the spinning-laser model and writes DIR/NAME.pcd\n"
-                 "(sensor frame) and DIR/NAME.truth.json (T_sensor_model of each ladder).\n"
+                 "Ray casts each scene with its sensor (the spinning line scanner, or a spinning\n"
+                 "lidar) and writes DIR/NAME.pcd (sensor frame) and DIR/NAME.truth.json (the sensor,\n"
+                 "its gravity direction and tilt, T_sensor_model and the mounting of each ladder),\n"
+                 "and DIR/NAME.model.stl for a ladder that is not the default model.\n"
                  "--seed replaces the scenes' own seeds (noise and mixed pixels).\n";
     return line.flag("help") ? 0 : 2;
   }

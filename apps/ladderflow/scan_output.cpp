@@ -7,9 +7,51 @@
 
 namespace ladderflow::cli {
 
+namespace {
+
+bool is_default_model(const sim::LadderSpec& s) {
+  const sim::LadderSpec d;
+  return s.inner_width_m == d.inner_width_m && s.height_m == d.height_m && s.rail_depth_m == d.rail_depth_m &&
+         s.rail_width_m == d.rail_width_m && s.rung_pitch_m == d.rung_pitch_m && s.first_rung_m == d.first_rung_m &&
+         s.rung_diameter_m == d.rung_diameter_m && s.square_rungs == d.square_rungs;
+}
+
+nlohmann::json sensor_json(const sim::Scene& scene) {
+  const sim::SensorSpec& s = scene.sensor;
+  nlohmann::json json{{"type", sim::sensor_type_name(s.type)},
+                      {"height_m", s.height_m},
+                      {"roll_deg", s.roll_deg},
+                      {"pitch_deg", s.pitch_deg},
+                      {"yaw_deg", s.yaw_deg},
+                      {"noise_sigma_m", s.noise_sigma_m},
+                      {"range_min_m", s.range_min_m},
+                      {"range_max_m", s.range_max_m},
+                      {"mixed_pixel_probability", s.mixed_pixel_probability},
+                      {"mixed_pixel_jump_m", s.mixed_pixel_jump_m}};
+  if (s.type == sim::SensorType::SpinningLidar) {
+    json["rings"] = s.rings;
+    json["vertical_fov_deg"] = s.vertical_fov_deg;
+    json["columns"] = s.columns;
+  } else {
+    json["fov_deg"] = s.fov_deg;
+    json["beam_step_deg"] = s.beam_step_deg;
+    json["spin_range_deg"] = s.spin_range_deg;
+    json["spin_step_deg"] = s.spin_step_deg;
+  }
+  return json;
+}
+
+nlohmann::json model_json(const sim::LadderSpec& s) {
+  return {{"inner_width_m", s.inner_width_m}, {"height_m", s.height_m},       {"rail_depth_m", s.rail_depth_m},
+          {"rail_width_m", s.rail_width_m},   {"rung_pitch_m", s.rung_pitch_m}, {"first_rung_m", s.first_rung_m},
+          {"rung_diameter_m", s.rung_diameter_m}, {"square_rungs", s.square_rungs}};
+}
+
+}  // namespace
+
 ScanFiles write_scan_files(PluginRegistry& registry, const sim::Scene& scene, const sim::Scan& scan,
                            const std::string& out_dir, const std::string& scene_file) {
-  ScanFiles files{out_dir + "/" + scene.name + ".pcd", out_dir + "/" + scene.name + ".truth.json"};
+  ScanFiles files{out_dir + "/" + scene.name + ".pcd", out_dir + "/" + scene.name + ".truth.json", {}};
   Params params;
   params.set("path", files.scan);
   params.set("format", std::string("binary_compressed"));
@@ -20,30 +62,49 @@ ScanFiles write_scan_files(PluginRegistry& registry, const sim::Scene& scene, co
   truth["name"] = scene.name;
   truth["scan"] = scene.name + ".pcd";
   truth["points"] = scan.cloud.size();
-  truth["sensor"] = {{"height_m", scene.sensor.height_m},
-                     {"pitch_deg", scene.sensor.pitch_deg},
-                     {"noise_sigma_m", scene.sensor.noise_sigma_m},
-                     {"range_max_m", scene.sensor.range_max_m}};
+  truth["sensor"] = sensor_json(scene);
+  const Eigen::Vector3d gravity = scene.gravity_sensor();
+  truth["gravity_sensor"] = {gravity.x(), gravity.y(), gravity.z()};
+  truth["tilt_deg"] = scene.tilt_deg();
+  truth["T_floor_sensor"] = matrix_to_json(scene.floor_sensor().matrix());
   nlohmann::json ladders = nlohmann::json::array();
   for (std::size_t i = 0; i < scene.ladders.size(); ++i) {
     const auto& l = scene.ladders[i];
+    // How much of the ladder the scan shows: its points, and the span of
+    // model z they cover (a tall fixed ladder is seen only in part).
+    const Eigen::Matrix4d model_sensor = scan.T_sensor_model[i].inverse();
     std::size_t on_ladder = 0;
-    for (int object : scan.object) on_ladder += object == scan.ladder_object[i];
-    const Eigen::Vector3d origin = scan.T_sensor_model[i].topRightCorner<3, 1>();
-    ladders.push_back({{"T_sensor_model", matrix_to_json(scan.T_sensor_model[i])},
-                       {"distance_m", std::hypot(origin.x(), origin.y())},
-                       {"yaw_deg", l.yaw_deg},
-                       {"lean_deg", l.lean_deg},
-                       {"points_on_ladder", on_ladder},
-                       {"model",
-                        {{"inner_width_m", l.spec.inner_width_m},
-                         {"height_m", l.spec.height_m},
-                         {"rail_depth_m", l.spec.rail_depth_m},
-                         {"rail_width_m", l.spec.rail_width_m},
-                         {"rung_pitch_m", l.spec.rung_pitch_m},
-                         {"first_rung_m", l.spec.first_rung_m},
-                         {"rung_diameter_m", l.spec.rung_diameter_m},
-                         {"square_rungs", l.spec.square_rungs}}}});
+    double z_low = INFINITY, z_high = -INFINITY;
+    for (std::size_t p = 0; p < scan.object.size(); ++p) {
+      if (scan.object[p] != scan.ladder_object[i]) continue;
+      ++on_ladder;
+      const double z = (model_sensor * scan.cloud.points[p].cast<double>().homogeneous()).z();
+      z_low = std::min(z_low, z);
+      z_high = std::max(z_high, z);
+    }
+    // Along the floor from below the sensor to the foot, whatever the
+    // sensor's attitude.
+    nlohmann::json ladder{{"T_sensor_model", matrix_to_json(scan.T_sensor_model[i])},
+                          {"distance_m", std::hypot(l.x_m, l.y_m)},
+                          {"yaw_deg", l.yaw_deg},
+                          {"lean_deg", l.lean_deg},
+                          {"mounting", sim::mounting_name(l.mounting)},
+                          {"wall", sim::wall_kind_name(l.wall)},
+                          {"standoff_m", l.mounting == sim::Mounting::Fixed ? nlohmann::json(l.standoff_m) : nlohmann::json()},
+                          {"points_on_ladder", on_ladder},
+                          {"model_z_seen_m", on_ladder ? nlohmann::json{z_low, z_high} : nlohmann::json()},
+                          {"model", model_json(l.spec)}};
+    if (l.wall == sim::WallKind::Round) {
+      ladder["wall_center_m"] = {l.wall_center_x_m, l.wall_center_y_m};
+      ladder["wall_radius_m"] = l.wall_radius_m;
+    }
+    if (!is_default_model(l.spec)) {
+      const std::string model_file = scene.name + (i ? ".ladder" + std::to_string(i) : "") + ".model.stl";
+      sim::write_binary_stl(out_dir + "/" + model_file, sim::triangulate(sim::ladder_primitives(l.spec)));
+      ladder["model_file"] = model_file;
+      files.models.push_back(out_dir + "/" + model_file);
+    }
+    ladders.push_back(ladder);
   }
   truth["ladders"] = ladders;
   write_json_atomically(files.truth, truth);

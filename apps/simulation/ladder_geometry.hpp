@@ -27,13 +27,16 @@ struct LadderSpec {
 };
 
 // A solid: a box (half extents) or a cylinder along its local z (radius,
-// half length), placed by `pose` (local -> parent).
+// half length), placed by `pose` (local -> parent). A curved wall is the
+// open side of such a cylinder without caps, a surface hit from inside as
+// from outside (a tower's or a tank's wall); triangulate() leaves it out,
+// as it does the floor plane.
 struct Primitive {
-  enum class Kind { Box, Cylinder, Plane } kind = Kind::Box;
+  enum class Kind { Box, Cylinder, Plane, CurvedWall } kind = Kind::Box;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   Eigen::Vector3d half_size = Eigen::Vector3d::Zero();  // box
-  double radius = 0;                                    // cylinder
-  double half_length = 0;                               // cylinder
+  double radius = 0;                                    // cylinder, curved wall
+  double half_length = 0;                               // cylinder, curved wall
 };
 
 std::vector<Primitive> ladder_primitives(const LadderSpec& spec);

@@ -1,6 +1,7 @@
-// The spinning line scanner: casts every beam of every line, adds range
-// noise and mixed pixels at depth edges, and returns the scan in the sensor
-// frame with the ground truth of each ladder.
+// The simulated scan: casts every beam of the scene's sensor (the spinning
+// line scanner, or the multi-beam spinning lidar of spinning_lidar.hpp),
+// adds range noise and mixed pixels at depth edges, and returns the scan
+// in the sensor frame with the ground truth of each ladder.
 #pragma once
 
 #include <vector>

@@ -21,6 +21,7 @@ double round3(double v) { return std::round(v * 1000.0) / 1000.0; }
 }  // namespace
 
 std::string random_scene_yaml(const RandomSceneOptions& options, int index) {
+  if (options.variety == SceneVariety::Real) return random_real_scene_yaml(options, index);
   // One generator per scene, so scene k does not depend on how many came before.
   std::mt19937_64 rng(options.seed * 1000003ULL + static_cast<std::uint64_t>(index));
   auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };

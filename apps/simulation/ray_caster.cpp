@@ -57,6 +57,23 @@ double intersect_cylinder(const Eigen::Vector3d& o, const Eigen::Vector3d& d, do
   return best;
 }
 
+// The side of a cylinder along z, |z| <= half_length, without caps: the
+// nearest crossing ahead. From inside that is the exit of the infinite
+// cylinder (the wall seen from within a tower); from outside the entry, or
+// the far side's inside when the ray comes in over the rim.
+double intersect_curved_wall(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double r, double h) {
+  const double a = d.x() * d.x() + d.y() * d.y();
+  if (a <= kEpsilon) return -1;  // along the axis: parallel to the wall
+  const double b = 2 * (o.x() * d.x() + o.y() * d.y());
+  const double c = o.x() * o.x() + o.y() * o.y() - r * r;
+  const double disc = b * b - 4 * a * c;
+  if (disc < 0) return -1;
+  const double s = std::sqrt(disc);
+  for (double t : {(-b - s) / (2 * a), (-b + s) / (2 * a)})
+    if (t > kEpsilon && std::abs(o.z() + t * d.z()) <= h) return t;
+  return -1;
+}
+
 Eigen::AlignedBox3d primitive_bounds(const Primitive& p) {
   Eigen::AlignedBox3d box;
   if (p.kind == Primitive::Kind::Plane) return box;  // empty: unbounded
@@ -99,6 +116,7 @@ double intersect(const Primitive& p, const Eigen::Vector3d& origin, const Eigen:
   const Eigen::Vector3d o = inverse * origin;
   const Eigen::Vector3d d = inverse.linear() * direction;
   if (p.kind == Primitive::Kind::Box) return intersect_box(o, d, p.half_size);
+  if (p.kind == Primitive::Kind::CurvedWall) return intersect_curved_wall(o, d, p.radius, p.half_length);
   return intersect_cylinder(o, d, p.radius, p.half_length);
 }
 

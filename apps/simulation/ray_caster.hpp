@@ -1,5 +1,5 @@
 // Exact ray casting against the scene's solids (boxes, finite cylinders,
-// the floor plane), nearest hit first.
+// curved walls, the floor plane), nearest hit first.
 #pragma once
 
 #include <Eigen/Geometry>

@@ -2,6 +2,10 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "fixed_ladder.hpp"
+#include "scene_yaml.hpp"
+
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -13,59 +17,16 @@ namespace {
 
 double rad(double deg) { return deg * M_PI / 180.0; }
 
-class SceneReader {
+class SceneReader : public SceneYaml {
  public:
-  explicit SceneReader(std::string file) : file_(std::move(file)) {}
+  using SceneYaml::SceneYaml;
 
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& message) const {
-    const auto mark = node.Mark();
-    throw std::runtime_error(file_ + (mark.is_null() ? "" : ":" + std::to_string(mark.line + 1) + ":" +
-                                                               std::to_string(mark.column + 1)) +
-                             ": " + message);
-  }
-
-  double number(const YAML::Node& node, const std::string& what) const {
-    try {
-      if (!node.IsScalar()) fail(node, what + " must be a number");
-      return node.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(node, what + " must be a number, not '" + node.Scalar() + "'");
-    }
-  }
-
-  std::vector<double> numbers(const YAML::Node& node, std::size_t n, const std::string& what) const {
-    if (!node.IsSequence() || node.size() != n) fail(node, what + " must be a list of " + std::to_string(n) + " numbers");
-    std::vector<double> out;
-    for (const auto& item : node) out.push_back(number(item, what));
-    return out;
-  }
-
-  double positive(const YAML::Node& node, const std::string& what) const {
-    const double v = number(node, what);
-    if (!(v > 0)) fail(node, what + " must be positive");
-    return v;
-  }
-
-  void check_keys(const YAML::Node& map, const std::vector<std::string>& allowed, const std::string& what) const {
-    if (!map.IsMap()) fail(map, what + " must be a map");
-    for (const auto& entry : map) {
-      const std::string key = entry.first.as<std::string>();
-      bool ok = false;
-      for (const auto& a : allowed) ok = ok || a == key;
-      if (!ok) {
-        std::string list;
-        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        fail(entry.first, "unknown key '" + key + "' in " + what + " (expected " + list + ")");
-      }
-    }
-  }
-
-  Scene read(const std::string& text) {
+  Scene read(const std::string& text, const std::string& file) {
     YAML::Node root;
     try {
       root = YAML::Load(text);
     } catch (const YAML::ParserException& e) {
-      throw std::runtime_error(file_ + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+      throw std::runtime_error(file + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
                                ": YAML syntax error: " + e.msg);
     }
     if (!root.IsMap()) fail(root, "a scene is a YAML map (name, seed, sensor, room, objects, ladders)");
@@ -73,60 +34,59 @@ class SceneReader {
     Scene scene;
     scene.name = root["name"] ? root["name"].as<std::string>() : "";
     if (root["seed"]) scene.seed = static_cast<std::uint64_t>(number(root["seed"], "seed"));
-    if (root["sensor"]) read_sensor(root["sensor"], scene.sensor);
+    if (root["sensor"]) read_sensor(*this, root["sensor"], scene.sensor);
     if (root["room"]) read_room(root["room"], scene);
     if (root["objects"]) {
       if (!root["objects"].IsSequence()) fail(root["objects"], "'objects' must be a list");
       for (const auto& item : root["objects"]) scene.objects.push_back(read_object(item));
     }
+    // After the room and the objects: a fixed ladder is put on their walls.
     if (root["ladders"]) {
       if (!root["ladders"].IsSequence()) fail(root["ladders"], "'ladders' must be a list");
-      for (const auto& item : root["ladders"]) scene.ladders.push_back(read_ladder(item));
+      for (const auto& item : root["ladders"]) scene.ladders.push_back(read_ladder(*this, item, scene.objects));
     }
     return scene;
   }
 
  private:
-  void read_sensor(const YAML::Node& node, SensorSpec& s) const {
-    check_keys(node, {"height_m", "pitch_deg", "fov_deg", "beam_step_deg", "spin_range_deg", "spin_step_deg",
-                      "range_min_m", "range_max_m", "noise_sigma_m", "mixed_pixel_probability", "mixed_pixel_jump_m"},
-               "sensor");
-    auto get = [&](const char* key, double& value, bool must_be_positive) {
-      if (!node[key]) return;
-      value = must_be_positive ? positive(node[key], key) : number(node[key], key);
-    };
-    get("height_m", s.height_m, true);
-    get("pitch_deg", s.pitch_deg, false);
-    get("fov_deg", s.fov_deg, true);
-    get("beam_step_deg", s.beam_step_deg, true);
-    get("spin_range_deg", s.spin_range_deg, true);
-    get("spin_step_deg", s.spin_step_deg, true);
-    get("range_min_m", s.range_min_m, false);
-    get("range_max_m", s.range_max_m, true);
-    get("noise_sigma_m", s.noise_sigma_m, false);
-    get("mixed_pixel_probability", s.mixed_pixel_probability, false);
-    get("mixed_pixel_jump_m", s.mixed_pixel_jump_m, true);
-    if (s.noise_sigma_m < 0) fail(node["noise_sigma_m"], "noise_sigma_m must not be negative");
-    if (s.mixed_pixel_probability < 0 || s.mixed_pixel_probability > 1)
-      fail(node["mixed_pixel_probability"], "mixed_pixel_probability must be from 0 to 1");
-    if (s.fov_deg > 360) fail(node["fov_deg"], "fov_deg must be at most 360");
-    const double lines = s.spin_range_deg / s.spin_step_deg, beams = s.fov_deg / s.beam_step_deg;
-    if (lines * beams > 2e7) fail(node, "the sensor would cast more than 20 million rays; use larger steps");
+  static SceneObject floor() {
+    Primitive plane;
+    plane.kind = Primitive::Kind::Plane;
+    return {"floor", {plane}};
+  }
+
+  // The side of a vertical cylinder standing on the floor.
+  static Primitive curved_wall(double cx, double cy, double radius, double height) {
+    Primitive wall;
+    wall.kind = Primitive::Kind::CurvedWall;
+    wall.pose.translation() = Eigen::Vector3d(cx, cy, 0.5 * height);
+    wall.radius = radius;
+    wall.half_length = 0.5 * height;
+    return wall;
   }
 
   void read_room(const YAML::Node& node, Scene& scene) const {
+    if (!node.IsMap()) fail(node, "room must be a map");
+    const std::string shape = node["shape"] ? word(node["shape"], {"box", "round"}, "room shape") : "box";
+    if (shape == "round") {
+      // A floor inside a round tower or tank.
+      check_keys(node, {"shape", "center_m", "radius_m", "height_m"}, "a round room");
+      const auto c = node["center_m"] ? numbers(node["center_m"], 2, "center_m") : std::vector<double>{0, 0};
+      if (!node["radius_m"]) fail(node, "a round room needs radius_m");
+      const double r = positive(node["radius_m"], "radius_m");
+      const double h = node["height_m"] ? positive(node["height_m"], "height_m") : 6.0;
+      scene.objects.push_back(floor());
+      scene.objects.push_back({"round_wall", {curved_wall(c[0], c[1], r, h)}});
+      return;
+    }
     // A floor, and four walls around [x_min, x_max] x [y_min, y_max].
-    check_keys(node, {"x_m", "y_m", "wall_height_m", "walls"}, "room");
+    check_keys(node, {"shape", "x_m", "y_m", "wall_height_m", "walls"}, "room");
     const auto x = node["x_m"] ? numbers(node["x_m"], 2, "x_m") : std::vector<double>{-3, 6};
     const auto y = node["y_m"] ? numbers(node["y_m"], 2, "y_m") : std::vector<double>{-4, 4};
     const double h = node["wall_height_m"] ? positive(node["wall_height_m"], "wall_height_m") : 3.0;
-    const bool walls = node["walls"] ? node["walls"].as<bool>() : true;
+    const bool walls = node["walls"] ? boolean(node["walls"], "walls") : true;
     if (x[0] >= x[1] || y[0] >= y[1]) fail(node, "room x_m and y_m must be [min, max] with min < max");
-    SceneObject floor{"floor", {}};
-    Primitive plane;
-    plane.kind = Primitive::Kind::Plane;
-    floor.parts.push_back(plane);
-    scene.objects.push_back(floor);
+    scene.objects.push_back(floor());
     if (!walls) return;
     const double t = 0.1;
     auto wall = [&](double cx, double cy, double sx, double sy) {
@@ -142,7 +102,8 @@ class SceneReader {
   }
 
   SceneObject read_object(const YAML::Node& node) const {
-    if (!node.IsMap() || !node["type"]) fail(node, "an object needs a 'type' (box, wall, drum, pipe)");
+    const char* kTypes = "box, wall, drum, pipe, curved_wall";
+    if (!node.IsMap() || !node["type"]) fail(node, std::string("an object needs a 'type' (") + kTypes + ")");
     const std::string type = node["type"].as<std::string>();
     SceneObject object{type, {}};
     Primitive p;
@@ -164,6 +125,13 @@ class SceneReader {
       p.radius = positive(node["radius_m"], "radius_m");
       p.half_length = 0.5 * positive(node["height_m"], "height_m");
       p.pose.translation() = Eigen::Vector3d(c[0], c[1], p.half_length);
+    } else if (type == "curved_wall") {
+      // A tank or tower wall standing on the floor, seen from inside or out.
+      check_keys(node, {"type", "center_m", "radius_m", "height_m"}, type);
+      if (!node["center_m"] || !node["radius_m"] || !node["height_m"])
+        fail(node, "curved_wall needs center_m [x, y], radius_m and height_m");
+      const auto c = numbers(node["center_m"], 2, "center_m");
+      p = curved_wall(c[0], c[1], positive(node["radius_m"], "radius_m"), positive(node["height_m"], "height_m"));
     } else if (type == "pipe") {
       check_keys(node, {"type", "from_m", "to_m", "radius_m"}, type);
       if (!node["from_m"] || !node["to_m"] || !node["radius_m"]) fail(node, "pipe needs from_m, to_m and radius_m");
@@ -177,48 +145,92 @@ class SceneReader {
       p.pose.translation() = 0.5 * (pa + pb);
       p.pose.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), pb - pa).toRotationMatrix();
     } else {
-      fail(node["type"], "unknown object type '" + type + "' (expected box, wall, drum, pipe)");
+      fail(node["type"], "unknown object type '" + type + "' (expected " + kTypes + ")");
     }
     object.parts.push_back(p);
     return object;
   }
-
-  LadderPlacement read_ladder(const YAML::Node& node) const {
-    check_keys(node, {"position_m", "yaw_deg", "lean_deg", "model"}, "ladder");
-    LadderPlacement ladder;
-    if (node["position_m"]) {
-      const auto p = numbers(node["position_m"], 2, "position_m");
-      ladder.x_m = p[0];
-      ladder.y_m = p[1];
-    }
-    if (node["yaw_deg"]) ladder.yaw_deg = number(node["yaw_deg"], "yaw_deg");
-    if (node["lean_deg"]) ladder.lean_deg = number(node["lean_deg"], "lean_deg");
-    if (ladder.lean_deg < 0 || ladder.lean_deg > 45) fail(node["lean_deg"], "lean_deg must be from 0 to 45");
-    if (const auto m = node["model"]) {
-      check_keys(m, {"inner_width_m", "height_m", "rail_depth_m", "rail_width_m", "rung_pitch_m", "first_rung_m",
-                     "rung_diameter_m", "square_rungs"},
-                 "ladder model");
-      auto get = [&](const char* key, double& value) {
-        if (m[key]) value = positive(m[key], key);
-      };
-      LadderSpec& s = ladder.spec;
-      get("inner_width_m", s.inner_width_m);
-      get("height_m", s.height_m);
-      get("rail_depth_m", s.rail_depth_m);
-      get("rail_width_m", s.rail_width_m);
-      get("rung_pitch_m", s.rung_pitch_m);
-      get("first_rung_m", s.first_rung_m);
-      get("rung_diameter_m", s.rung_diameter_m);
-      if (m["square_rungs"]) s.square_rungs = m["square_rungs"].as<bool>();
-      if (s.rung_diameter_m >= s.rung_pitch_m) fail(m, "rung_diameter_m must be smaller than rung_pitch_m");
-    }
-    return ladder;
-  }
-
-  std::string file_;
 };
 
 }  // namespace
+
+void SceneYaml::fail(const YAML::Node& node, const std::string& message) const {
+  const auto mark = node.Mark();
+  throw std::runtime_error(file_ + (mark.is_null() ? "" : ":" + std::to_string(mark.line + 1) + ":" +
+                                                             std::to_string(mark.column + 1)) +
+                           ": " + message);
+}
+
+double SceneYaml::number(const YAML::Node& node, const std::string& what) const {
+  try {
+    if (!node.IsScalar()) fail(node, what + " must be a number");
+    const double v = node.as<double>();
+    if (!std::isfinite(v)) fail(node, what + " must be a finite number");
+    return v;
+  } catch (const YAML::Exception&) {
+    fail(node, what + " must be a number, not '" + node.Scalar() + "'");
+  }
+}
+
+std::vector<double> SceneYaml::numbers(const YAML::Node& node, std::size_t n, const std::string& what) const {
+  if (!node.IsSequence() || node.size() != n) fail(node, what + " must be a list of " + std::to_string(n) + " numbers");
+  std::vector<double> out;
+  for (const auto& item : node) out.push_back(number(item, what));
+  return out;
+}
+
+double SceneYaml::positive(const YAML::Node& node, const std::string& what) const {
+  const double v = number(node, what);
+  if (!(v > 0)) fail(node, what + " must be positive");
+  return v;
+}
+
+int SceneYaml::integer(const YAML::Node& node, int min, int max, const std::string& what) const {
+  const double v = number(node, what);
+  if (v != std::floor(v) || v < min || v > max)
+    fail(node, what + " must be a whole number from " + std::to_string(min) + " to " + std::to_string(max));
+  return static_cast<int>(v);
+}
+
+std::string SceneYaml::word(const YAML::Node& node, const std::vector<std::string>& allowed, const std::string& what) const {
+  std::string list;
+  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+  if (!node.IsScalar()) fail(node, what + " must be one of " + list);
+  const std::string value = node.Scalar();
+  for (const auto& a : allowed)
+    if (a == value) return value;
+  fail(node, "unknown " + what + " '" + value + "' (expected " + list + ")");
+}
+
+bool SceneYaml::boolean(const YAML::Node& node, const std::string& what) const {
+  try {
+    if (node.IsScalar()) return node.as<bool>();
+  } catch (const YAML::Exception&) {
+  }
+  fail(node, what + " must be true or false");
+}
+
+void SceneYaml::check_keys(const YAML::Node& map, const std::vector<std::string>& allowed, const std::string& what) const {
+  if (!map.IsMap()) fail(map, what + " must be a map");
+  for (const auto& entry : map) {
+    const std::string key = entry.first.as<std::string>();
+    bool ok = false;
+    for (const auto& a : allowed) ok = ok || a == key;
+    if (!ok) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      fail(entry.first, "unknown key '" + key + "' in " + what + " (expected " + list + ")");
+    }
+  }
+}
+
+std::string sensor_type_name(SensorType type) {
+  return type == SensorType::SpinningLidar ? "spinning_lidar" : "line_scanner";
+}
+std::string mounting_name(Mounting mounting) { return mounting == Mounting::Fixed ? "fixed" : "free"; }
+std::string wall_kind_name(WallKind wall) {
+  return wall == WallKind::Flat ? "flat" : wall == WallKind::Round ? "round" : "none";
+}
 
 Eigen::Isometry3d LadderPlacement::floor_model() const {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -234,11 +246,27 @@ Eigen::Isometry3d LadderPlacement::floor_model() const {
 Eigen::Isometry3d Scene::floor_sensor() const {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.translation() = Eigen::Vector3d(0, 0, sensor.height_m);
-  T.linear() = Eigen::AngleAxisd(rad(sensor.pitch_deg), Eigen::Vector3d::UnitY()).toRotationMatrix();
+  // With roll and yaw 0 the two extra factors are exact identities, so a
+  // level or only pitched sensor casts the same rays, bit for bit, as
+  // before they existed.
+  // (Matrices, not a quaternion product, for the same reason.)
+  const Eigen::Matrix3d yaw = Eigen::AngleAxisd(rad(sensor.yaw_deg), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d pitch = Eigen::AngleAxisd(rad(sensor.pitch_deg), Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const Eigen::Matrix3d roll = Eigen::AngleAxisd(rad(sensor.roll_deg), Eigen::Vector3d::UnitX()).toRotationMatrix();
+  T.linear() = yaw * pitch * roll;
   return T;
 }
 
-Scene parse_scene(const std::string& yaml_text, const std::string& file) { return SceneReader(file).read(yaml_text); }
+Eigen::Vector3d Scene::gravity_sensor() const {
+  return floor_sensor().linear().transpose() * Eigen::Vector3d(0, 0, -1);
+}
+
+double Scene::tilt_deg() const {
+  const double cosine = std::clamp(-gravity_sensor().z(), -1.0, 1.0);
+  return std::acos(cosine) * 180.0 / M_PI;
+}
+
+Scene parse_scene(const std::string& yaml_text, const std::string& file) { return SceneReader(file).read(yaml_text, file); }
 
 Scene load_scene(const std::string& path) {
   std::ifstream in(path);
@@ -262,6 +290,9 @@ std::vector<SceneObject> scene_solids(const Scene& scene) {
     for (auto& part : object.parts) part.pose = T * part.pose;
     solids.push_back(std::move(object));
   }
+  // After every ladder, so that ladder i stays solid objects.size() + i.
+  for (const auto& ladder : scene.ladders)
+    for (auto& object : mounting_solids(ladder)) solids.push_back(std::move(object));
   return solids;
 }
 
