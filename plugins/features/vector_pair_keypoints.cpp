@@ -10,6 +10,21 @@
 // of K random view directions from which all three points face the viewer
 // (Eqs. 4, 5). A key-point is K = G + c S, G the pair's centroid (Eq. 7).
 //
+// The paper also says the features and the centroid "are concatenated in a
+// vector, which is defined as the Key-point" (2.2.3 A): `keypoint_form`
+// chooses the reading. `sum` (Eq. 7): `points` = G + c S, `features` = S.
+// `concat`: the 6-vector (G, c S), `points` = `centroids` = G (what a rigid
+// motion moves) and `features` = c S (what it does not), for an ICP that
+// pairs in six dimensions and moves G alone (registration.icp). Its
+// key-points are invariant to the cloud's motion, draw for draw: a turned
+// copy of a cloud gives the same pairs, the same features and the centroids
+// turned. Two things make it so where `sum` keeps its original behaviour:
+// the neighbours a pair is drawn from are taken in index order rather than
+// in the k-d tree's (which depends on the coordinates), and the K view
+// directions of Eq. (5) are drawn in each pair's own frame (P->Q1, the
+// pair's normal) rather than the sensor's, so Obs does not change with the
+// pair's orientation. Neither changes what is sampled on average.
+//
 // Defaults come from the ladder: l1 = 0.45 m across the ladder (a rung's
 // length between the rails), l2 = 0.30 m up it (one rung pitch), theta =
 // 90 deg: a pair then spans one cell of the rail-and-rung lattice, a shape
@@ -18,9 +33,10 @@
 //
 //   - id: keypoints
 //     type: features.vector_pair_keypoints
-//     params: {count: 800, c: 1.0, seed: "${seed}"}
+//     params: {count: 800, c: 1.0, keypoint_form: sum, seed: "${seed}"}
 #include <pcl/kdtree/kdtree_flann.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -33,9 +49,10 @@ namespace {
 class VectorPairKeypoints : public Node {
  public:
   static Contract contract() {
-    Contract c("features.vector_pair_keypoints", "3D Vector Pair key-points K = G + c S (paper section 2.2.3, Eqs. 1-7).");
+    Contract c("features.vector_pair_keypoints", "3D Vector Pair key-points, K = G + c S or (G, c S) (paper section 2.2.3, Eqs. 1-7).");
     c.input("in", PortType::CloudNormals, "candidate points with normals");
-    c.output("keypoints", PortType::Keypoints, "key-points K = G + c S, with G and S kept");
+    c.output("keypoints", PortType::Keypoints,
+             "sum: points K = G + c S, centroids G, features S; concat: points and centroids G, features c S");
     c.output("pairs", PortType::Integer, "vector pairs generated for the histogram");
     c.integer("count", 800, "key-points wanted").range(1, 1e7);
     c.integer("pool_factor", 20, "vector pairs generated per key-point wanted (the histogram's sample)").range(1, 10000);
@@ -52,6 +69,9 @@ class VectorPairKeypoints : public Node {
     c.real("c", 1.0, "coefficient turning S into a length (Eq. 7)").range(0, 1e6).with_unit("m");
     c.integer("attempts_per_point", 20, "tries to complete a pair from one P before drawing another").range(1, 1e6);
     c.integer("seed", 1, "random seed").range(0, 4294967295.0);
+    c.string("keypoint_form", std::string("sum"),
+             "sum: the key-point is the 3-vector K = G + c S (Eq. 7); concat: the 6-vector (G, c S) (2.2.3 A), "
+             "invariant to the cloud's rigid motion");
     return c;
   }
 
@@ -71,6 +91,9 @@ class VectorPairKeypoints : public Node {
     c_ = p.real("c");
     attempts_ = static_cast<int>(p.integer("attempts_per_point"));
     seed_ = static_cast<std::uint64_t>(p.integer("seed"));
+    const std::string& form = p.string("keypoint_form");
+    if (form != "sum" && form != "concat") throw std::invalid_argument("keypoint_form must be sum or concat, not '" + form + "'");
+    concat_ = form == "concat";
   }
 
   void process(ProcessContext& context) override {
@@ -105,17 +128,27 @@ class VectorPairKeypoints : public Node {
     std::size_t passed = 0;
     for (std::size_t i = 0; i < pairs.size() && keypoints.size() < count_; ++i) {
       const Pair& pair = pairs[i];
+      Eigen::Vector3f np = cloud.normals[pair.p], nq1 = cloud.normals[pair.q1], nq2 = cloud.normals[pair.q2];
+      if (concat_) {
+        // The views in the pair's frame: o.n_world = o.(R^T n_world).
+        const Eigen::Matrix3f to_pair = pair_frame(cloud, pair).transpose();
+        np = to_pair * np, nq1 = to_pair * nq1, nq2 = to_pair * nq2;
+      }
       int visible = 0;
-      for (const auto& o : views)
-        visible += cloud.normals[pair.p].dot(o) > 0 && cloud.normals[pair.q1].dot(o) > 0 && cloud.normals[pair.q2].dot(o) > 0;
+      for (const auto& o : views) visible += np.dot(o) > 0 && nq1.dot(o) > 0 && nq2.dot(o) > 0;
       const double observability = static_cast<double>(visible) / views_;
       const double probability = static_cast<double>(histogram[cell[i]]) / static_cast<double>(pairs.size());
       const double importance = w1_ * observability + w2_ * (1.0 - probability);  // Eq. (6)
       if (importance <= i_th_) continue;
       ++passed;
       keypoints.centroids.push_back(pair.centroid);
-      keypoints.features.push_back(pair.features);
-      keypoints.points.push_back(pair.centroid + static_cast<float>(c_) * pair.features);  // Eq. (7)
+      if (concat_) {
+        keypoints.features.push_back(static_cast<float>(c_) * pair.features);
+        keypoints.points.push_back(pair.centroid);
+      } else {
+        keypoints.features.push_back(pair.features);
+        keypoints.points.push_back(pair.centroid + static_cast<float>(c_) * pair.features);  // Eq. (7)
+      }
     }
     if (keypoints.size() < count_)
       context.note(std::to_string(keypoints.size()) + " of " + std::to_string(count_) + " key-points pass I > I_th (" +
@@ -158,6 +191,10 @@ class VectorPairKeypoints : public Node {
         if (std::abs(d - l2_) <= l_th_) near2.push_back(neighbours[k]);
       }
       if (near1.empty() || near2.empty()) continue;
+      if (concat_) {
+        std::sort(near1.begin(), near1.end());
+        std::sort(near2.begin(), near2.end());
+      }
       for (int attempt = 0; attempt < attempts_; ++attempt) {
         const int q1 = near1[rng() % near1.size()], q2 = near2[rng() % near2.size()];
         if (q1 == q2) continue;
@@ -176,11 +213,23 @@ class VectorPairKeypoints : public Node {
     return pairs;
   }
 
+  // The pair's own frame: columns P->Q1 (unit), n x P->Q1, and the
+  // normal n of Eq. (2); it turns with the cloud.
+  static Eigen::Matrix3f pair_frame(const PointCloud& cloud, const Pair& pair) {
+    const Eigen::Vector3f d1 = cloud.points[pair.q1] - cloud.points[pair.p], d2 = cloud.points[pair.q2] - cloud.points[pair.p];
+    Eigen::Matrix3f frame;
+    frame.col(0) = d1.normalized();
+    frame.col(2) = d1.cross(d2).normalized();
+    frame.col(1) = frame.col(2).cross(frame.col(0));
+    return frame;
+  }
+
   std::size_t count_ = 800, pool_ = 16000;
   double l1_ = 0.45, l2_ = 0.30, l_th_ = 0.03, theta_ = M_PI / 2, theta_th_ = 0.17;
   double bin_width_ = 0.2, w1_ = 0.12, w2_ = 0.88, i_th_ = 0.9, c_ = 1.0;
   int views_ = 500, attempts_ = 20;
   std::uint64_t seed_ = 1;
+  bool concat_ = false;
 };
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <random>
 
 #include "../support/test_support.hpp"
 #include "ladderflow/single_node.hpp"
@@ -191,4 +192,119 @@ TEST(ReadModel, BadFilesAreNamed) {
       EXPECT_EQ(std::string(e.what()), file + ": " + message);
     }
   }
+}
+
+namespace {
+
+// A ladder as a lattice on a 1 cm grid: two rails 46 cm apart, 1.5 m tall,
+// a rung every 30 cm; each point with a seeded random normal, so that pair
+// features spread over many histogram bins. On the grid, distances between
+// points keep clear of the tolerances below (squared distances in cm^2 are
+// integers, the bounds are not), so a turned copy, rounded to floats
+// differently, passes Eq. (1) for exactly the same pairs.
+PointCloud lattice_ladder() {
+  PointCloud cloud;
+  for (int z = 0; z <= 150; ++z) cloud.points.emplace_back(-0.23f, 0.f, 0.01f * z), cloud.points.emplace_back(0.23f, 0.f, 0.01f * z);
+  for (int rung = 15; rung <= 150; rung += 30)
+    for (int x = -22; x <= 22; ++x) cloud.points.emplace_back(0.01f * x, 0.f, 0.01f * rung);
+  std::mt19937 rng(7);
+  std::normal_distribution<float> gauss(0.f, 1.f);
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    cloud.normals.push_back(Eigen::Vector3f(gauss(rng), gauss(rng) - 1.5f, gauss(rng)).normalized());
+  return cloud;
+}
+
+PointCloud moved(const PointCloud& cloud, const Eigen::Matrix4d& T) {
+  PointCloud out;
+  const Eigen::Matrix3f R = T.topLeftCorner<3, 3>().cast<float>();
+  const Eigen::Vector3f t = T.topRightCorner<3, 1>().cast<float>();
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    out.points.push_back(R * cloud.points[i] + t);
+    out.normals.push_back(R * cloud.normals[i]);
+  }
+  return out;
+}
+
+Eigen::Matrix4d motion(double yaw_deg, double roll_deg, const Eigen::Vector3d& t) {
+  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+  T.topLeftCorner<3, 3>() = (Eigen::AngleAxisd(yaw_deg * M_PI / 180, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(roll_deg * M_PI / 180, Eigen::Vector3d::UnitX()))
+                                .toRotationMatrix();
+  T.topRightCorner<3, 1>() = t;
+  return T;
+}
+
+KeypointSet lattice_keypoints(const PointCloud& cloud, const std::string& form) {
+  Params params;
+  params.set("count", std::int64_t{150});
+  params.set("l_th_m", 0.0305);  // off the grid's distances (see lattice_ladder)
+  params.set("keypoint_form", form);
+  params.set("seed", std::int64_t{3});
+  return run("features.vector_pair_keypoints", params, {{"in", Value::cloud_with_normals(cloud)}})
+      .at("keypoints")
+      .get<KeypointSet>();
+}
+
+Pose icp_pose(const KeypointSet& source, const KeypointSet& target, const std::string& form) {
+  Params params;
+  params.set("keypoint_form", form);
+  params.set("max_correspondence_m", 1.0);
+  params.set("max_iterations", std::int64_t{100});
+  params.set("transformation_epsilon", 1e-6);
+  return run("registration.icp", params, {{"source", Value::of(source)}, {"target", Value::of(target)}})
+      .at("pose")
+      .get<Pose>();
+}
+
+double rotation_error_deg(const Eigen::Matrix4d& a, const Eigen::Matrix4d& b) {
+  const Eigen::Matrix3d relative = a.topLeftCorner<3, 3>().transpose() * b.topLeftCorner<3, 3>();
+  return std::acos(std::clamp(0.5 * (relative.trace() - 1.0), -1.0, 1.0)) * 180 / M_PI;
+}
+
+}  // namespace
+
+TEST(VectorPairKeypoints, ConcatenatedFormIsInvariantToRigidMotion) {
+  const PointCloud model = lattice_ladder();
+  const Eigen::Matrix4d T = motion(60, 15, Eigen::Vector3d(2.0, -0.7, 0.3));
+  const KeypointSet a = lattice_keypoints(model, "concat"), b = lattice_keypoints(moved(model, T), "concat");
+  ASSERT_GT(a.size(), 50u);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_LT((b.features[i] - a.features[i]).norm(), 1e-4f) << i;  // c S: the same for the turned copy
+    const Eigen::Vector3f turned = (T * a.centroids[i].cast<double>().homogeneous()).head<3>().cast<float>();
+    EXPECT_LT((b.centroids[i] - turned).norm(), 1e-4f) << i;  // G: turned with it
+    EXPECT_EQ(b.points[i], b.centroids[i]);                    // registration moves G
+  }
+  // The sum form on the same cloud: K = G + c S, with S unscaled beside it.
+  const KeypointSet sum = lattice_keypoints(model, "sum");
+  ASSERT_GT(sum.size(), 0u);
+  EXPECT_TRUE(sum.points[0].isApprox(sum.centroids[0] + sum.features[0], 1e-5f));
+}
+
+TEST(Icp, ConcatenatedKeypointsRecoverASixtyDegreeYawWhereSummedOnesDoNot) {
+  const PointCloud model = lattice_ladder();
+  const Eigen::Matrix4d T = motion(60, 0, Eigen::Vector3d(2.0, 0.5, 0.1));
+  const PointCloud scene = moved(model, T);
+  const Pose concat = icp_pose(lattice_keypoints(model, "concat"), lattice_keypoints(scene, "concat"), "concat");
+  EXPECT_LT(rotation_error_deg(concat.matrix, T), 0.01) << concat.matrix;
+  EXPECT_LT((concat.matrix.topRightCorner<3, 1>() - T.topRightCorner<3, 1>()).norm(), 1e-3) << concat.matrix;
+  // K = G + c S: the offsets c S do not turn with the ladder, and ICP on
+  // them stays far from the 60 deg.
+  const Pose sum = icp_pose(lattice_keypoints(model, "sum"), lattice_keypoints(scene, "sum"), "sum");
+  EXPECT_GT(rotation_error_deg(sum.matrix, T), 20.0) << sum.matrix;
+}
+
+TEST(Icp, ConcatNeedsCentroidsAndFeatures) {
+  KeypointSet bare;
+  for (int i = 0; i < 5; ++i) bare.points.emplace_back(i, 0, 0);
+  Params params;
+  params.set("keypoint_form", std::string("concat"));
+  EXPECT_THROW(run("registration.icp", params, {{"source", Value::of(bare)}, {"target", Value::of(bare)}}), std::runtime_error);
+}
+
+TEST(VectorPairKeypoints, KeypointFormIsSumOrConcat) {
+  Params params;
+  params.set("keypoint_form", std::string("product"));
+  EXPECT_ANY_THROW(run("features.vector_pair_keypoints", params, {{"in", Value::cloud_with_normals(lattice_ladder())}}));
+  EXPECT_ANY_THROW(run("registration.icp", params, {{"source", Value::of(KeypointSet{})}, {"target", Value::of(KeypointSet{})}}));
 }
