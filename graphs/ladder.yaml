@@ -1,4 +1,7 @@
 # ladderflow's default ladder detector: two steps in one graph.
+#   First the scan is turned into a level frame (geometry.gravity_frame:
+#     gravity given, or estimated from the floor and walls), so no stage
+#     below assumes the sensor is level; the pose is turned back at the end.
 #   Pass 1 (rough): the paper's candidate extraction (planes, drums, patches
 #     and noise removed), then registration.ladder_axis: a pose from each
 #     upright cluster shaped like a ladder, a pair of rails or (edge on) one
@@ -16,6 +19,7 @@ params:
   model: {default: "${graph_dir}/../data/models/ladder.stl", doc: "the ladder model (STL, PLY, OBJ or PCD), model frame"}
   seed: {default: 1, doc: seed of every random stage}
   min_coverage: {default: 0.5, doc: share of the visible model the scan must confirm}
+  gravity: {default: auto, doc: "gravity in the sensor frame, [x, y, z] (an IMU, a TF tree; only the direction counts), or auto: estimated from the scan"}
 
 nodes:
   - id: scan
@@ -25,10 +29,14 @@ nodes:
     type: io.read_model
     params: {path: "${model}", points: 5000, seed: "${seed}"}
 
+  - id: level                    # the level frame: sensor at the origin, z against gravity
+    type: geometry.gravity_frame
+    params: {gravity: "${gravity}", seed: "${seed}"}
+
   # --- pass 1: rough ---
-  - id: search_volume            # 0.3 to 8.3 m ahead, 12 m wide, floor to 4 m above the sensor
+  - id: search_volume            # all around the sensor (a 360 deg lidar sees behind it): 8 m each way, 3 m below to 4 m above
     type: filters.crop_box
-    params: {center_m: [4.3, 0.0, 0.5], size_m: [8.0, 12.0, 7.0]}
+    params: {center_m: [0.0, 0.0, 0.5], size_m: [16.0, 16.0, 7.0]}
   - id: downsample               # 3 cm: enough for a rough pose, and every stage after it is cheaper
     type: filters.voxel_grid
     params: {leaf_m: 0.03}
@@ -77,9 +85,14 @@ nodes:
   - id: verify
     type: verification.model_coverage
     params: {inlier_m: 0.03, min_coverage: "${min_coverage}"}
+  - id: to_sensor                # T_sensor_model = T_sensor_level * T_level_model
+    type: geometry.compose_poses
+  - id: rough_to_sensor
+    type: geometry.compose_poses
 
 edges:
-  - scan.out -> search_volume.in
+  - scan.out -> level.in
+  - level.out -> search_volume.in
   - search_volume.out -> downsample.in
   - downsample.out -> planes.in
   - planes.out -> nonplanar.in
@@ -91,7 +104,7 @@ edges:
   - planes.floor_z_m -> hypotheses.floor_z
   - planes.kept_planes -> planar_downsample.in
   - planar_downsample.out -> hypotheses.planar
-  - scan.out -> fine_crop.in
+  - level.out -> fine_crop.in
   - roi.box -> fine_crop.box
   - fine_crop.out -> fine_downsample.in
   - fine_downsample.out -> fine_normals.in
@@ -104,17 +117,28 @@ edges:
   - fine_downsample.out -> verify.scene
   - refine.pose -> verify.pose
   - hypotheses.found -> verify.hypothesis
+  - scan.out -> verify.view
+  - level.sensor_from_level -> verify.sensor_from_level
+  - planes.floor_z_m -> verify.floor_z
+  - model.cloud -> roi.model
+  - level.sensor_from_level -> to_sensor.a
+  - refine.pose -> to_sensor.b
+  - level.sensor_from_level -> rough_to_sensor.a
+  - hypotheses.pose -> rough_to_sensor.b
   - model.model -> describe.model
-  - refine.pose -> describe.pose
+  - to_sensor.pose -> describe.pose
+  - level.level_from_sensor -> describe.level_from_sensor
   # The feedback edges: pass 2's box and starting pose come from pass 1.
   - {from: refine.pose, to: roi.pose, feedback: true, initial: null}
   - {from: refine.pose, to: start.preferred, feedback: true, initial: null}
 
 outputs:
-  pose: refine.pose
+  pose: to_sensor.pose
   found: verify.found
   score: verify.score
   reason: verify.reason
   ladder: describe.json
-  rough_pose: hypotheses.pose
+  rough_pose: rough_to_sensor.pose
+  gravity: level.json
+  origin: verify.origin
   model: model.model

@@ -17,7 +17,8 @@ ladderflow_add_plugin(geometry SOURCES
   geometry/transform_cloud.cpp
   geometry/compose_poses.cpp
   geometry/select_pose.cpp
-  geometry/ladder_description.cpp)
+  geometry/ladder_description.cpp
+  geometry/gravity_frame.cpp)
 
 ladderflow_add_plugin(io SOURCES
   io/cloud_file.cpp

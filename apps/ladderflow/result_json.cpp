@@ -89,7 +89,10 @@ nlohmann::json result_to_json(const ValidatedGraph& graph, const RunResult& resu
   nlohmann::json outputs = nlohmann::json::object();
   for (const auto& out : graph.outputs) outputs[out.name] = field(out.name.c_str(), 0);
   json["outputs"] = outputs;
-  if (outputs.contains("ladder")) json["ladder"] = outputs["ladder"];
+  // What a robot reads first: the ladder's description, the gravity the
+  // graph used and whether the origin along the rails is decided.
+  for (const char* name : {"ladder", "gravity", "origin"})
+    if (outputs.contains(name)) json[name] = outputs[name];
   json["notes"] = notes;
   json["timing_ms"] = {{"total", result.total_ms}, {"per_node", per_node}};
   return json;

@@ -25,6 +25,19 @@ class DepthBuffer {
     }
   }
 
+  // The nearest range of the buffer in p's cell and the eight around it
+  // (infinity where it has none).
+  float nearest(const Eigen::Vector3f& p) const {
+    const auto [a, e] = cell_of(p);
+    float best = std::numeric_limits<float>::infinity();
+    for (std::int64_t da = -1; da <= 1; ++da)
+      for (std::int64_t de = -1; de <= 1; ++de) {
+        const auto it = nearest_.find(key({a + da, e + de}));
+        if (it != nearest_.end()) best = std::min(best, it->second);
+      }
+    return best;
+  }
+
   // Whether a point of the buffer lies in front of `p` by more than
   // `margin_m`, in p's cell or the eight around it.
   bool hidden(const Eigen::Vector3f& p, float margin_m) const {

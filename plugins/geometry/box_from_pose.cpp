@@ -9,6 +9,8 @@
 //     params: {size_m: [0.9, 0.9, 5.0]}
 //   edges:
 //     - {from: icp.pose, to: roi.pose, feedback: true, initial: null}
+#include <algorithm>
+
 #include "../common/rotation.hpp"
 #include "ladderflow/plugin.hpp"
 
@@ -21,6 +23,9 @@ class BoxFromPose : public Node {
     Contract c("geometry.box_from_pose",
                "A box placed at a pose (step 2), or a fixed box when no pose is given (step 1).");
     c.optional_input("pose", PortType::Pose, "T_sensor_model of the rough estimate");
+    c.optional_input("model", PortType::Cloud,
+                     "the model's points: when given, the box reaches along the model's z from its lowest to its highest "
+                     "point, `model_margin_m` beyond each (a tall fixed ladder is not cut off at size_m)");
     c.output("box", PortType::Box, "the box, in the sensor frame");
     c.reals("size_m", {0.9, 0.9, 5.0}, "edge lengths: along the optical axis, horizontal, vertical")
         .size(3).range(0.0, 1000.0).with_unit("m");
@@ -32,6 +37,8 @@ class BoxFromPose : public Node {
     c.boolean("follow_pose", false,
               "turn the box with the whole pose, lean included (box axes: the model's x, y, z): a leaning ladder then "
               "fits a box as thin as the ladder is deep, and less of the wall behind it comes along");
+    c.real("model_margin_m", 0.5, "with `model`: how far the box reaches beyond the model's ends (room for the checks "
+           "of the pose a rung pitch up or down)").range(0, 100).with_unit("m");
     c.reals("fallback_center_m", {1.25, 0.0, 0.0}, "box centre when no pose is given (step 1)").size(3).with_unit("m");
     c.reals("fallback_size_m", {2.5, 5.0, 5.0}, "box size when no pose is given (step 1)")
         .size(3).range(0.0, 1000.0).with_unit("m");
@@ -48,6 +55,7 @@ class BoxFromPose : public Node {
     follow_yaw_ = params.boolean("follow_yaw");
     follow_pose_ = params.boolean("follow_pose");
     if (follow_yaw_ && follow_pose_) throw std::invalid_argument("follow_yaw and follow_pose exclude each other");
+    model_margin_ = params.real("model_margin_m");
     fallback_.center = vec("fallback_center_m");
     fallback_.size = vec("fallback_size_m");
   }
@@ -59,8 +67,15 @@ class BoxFromPose : public Node {
     }
     const Eigen::Matrix4d& T = context.input<Pose>("pose").matrix;
     OrientedBox box;
-    box.center = T.topLeftCorner<3, 3>() * center_in_model_ + T.topRightCorner<3, 1>();
+    Eigen::Vector3d center = center_in_model_;
     box.size = size_;
+    if (context.has_input("model") && context.input<PointCloud>("model").size() > 0) {
+      double lo = 1e300, hi = -1e300;
+      for (const auto& p : context.input<PointCloud>("model").points) lo = std::min(lo, double(p.z())), hi = std::max(hi, double(p.z()));
+      center.z() = 0.5 * (lo + hi);
+      box.size.z() = hi - lo + 2 * model_margin_;
+    }
+    box.center = T.topLeftCorner<3, 3>() * center + T.topRightCorner<3, 1>();
     if (follow_pose_) {
       box.rotation = T.topLeftCorner<3, 3>();
     } else if (follow_yaw_) {
@@ -74,6 +89,7 @@ class BoxFromPose : public Node {
  private:
   Eigen::Vector3d size_, center_in_model_;
   bool follow_yaw_ = false, follow_pose_ = false;
+  double model_margin_ = 0.5;
   OrientedBox fallback_;
 };
 

@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <map>
 
+#include "../common/ladder_dimensions.hpp"
 #include "ladderflow/plugin.hpp"
 
 namespace ladderflow {
@@ -31,6 +32,8 @@ class LadderDescription : public Node {
     Contract c("geometry.ladder_description", "Foot, face normal, lean, width, rungs and pitch of a posed ladder model.");
     c.input("model", PortType::Model, "the ladder model (model frame of the conventions)");
     c.input("pose", PortType::Pose, "T_sensor_model");
+    c.optional_input("level_from_sensor", PortType::Pose,
+                     "T_level_sensor (geometry.gravity_frame): the lean is then from gravity, not from the sensor's z");
     c.output("json", PortType::String, "the description, a JSON object");
     c.output("lean_deg", PortType::Scalar, "angle of the rails from vertical");
     c.real("bin_m", 0.01, "height bins for finding rungs").range(1e-4, 1).with_unit("m");
@@ -42,38 +45,16 @@ class LadderDescription : public Node {
   void process(ProcessContext& context) override {
     const auto& model = context.input<Model>("model");
     const Eigen::Matrix4d& T = context.input<Pose>("pose").matrix;
-    double max_x = 0;
-    for (const auto& p : model.cloud.points) max_x = std::max(max_x, std::abs(static_cast<double>(p.x())));
-    // Rails: the outermost fifth on each side; their mean |x| is the rail centre.
-    double rail_sum = 0, rail_n = 0;
-    for (const auto& p : model.cloud.points)
-      if (std::abs(p.x()) > 0.8 * max_x) rail_sum += std::abs(p.x()), ++rail_n;
-    const double rail_x = rail_n ? rail_sum / rail_n : max_x;
-    // A rail reaches as far inside its centre as outside it.
-    const double inner = std::max(0.0, 2 * rail_x - max_x);
-    // Rungs: heights with points in the middle half between the rails.
-    std::map<long, int> bins;
-    for (const auto& p : model.cloud.points)
-      if (std::abs(p.x()) < 0.5 * inner) ++bins[static_cast<long>(std::floor(p.z() / bin_))];
-    std::vector<double> rungs;
-    double sum = 0, weight = 0;
-    long last = std::numeric_limits<long>::min();
-    for (const auto& [bin, count] : bins) {
-      if (bin != last + 1 && weight > 0) {
-        rungs.push_back(sum / weight);
-        sum = weight = 0;
-      }
-      sum += (bin + 0.5) * bin_ * count;
-      weight += count;
-      last = bin;
-    }
-    if (weight > 0) rungs.push_back(sum / weight);
-    double pitch = 0;
-    if (rungs.size() > 1) pitch = (rungs.back() - rungs.front()) / static_cast<double>(rungs.size() - 1);
+    const LadderDimensions dims = ladder_dimensions(model.cloud.points, bin_);
+    const double rail_x = dims.rail_x, inner = dims.inner, pitch = dims.pitch;
+    const std::vector<double>& rungs = dims.rungs;
 
     const Eigen::Matrix3d R = T.topLeftCorner<3, 3>();
     const Eigen::Vector3d foot = T.topRightCorner<3, 1>();
-    const double lean = std::acos(std::clamp(R(2, 2), -1.0, 1.0)) * 180.0 / M_PI;
+    const Eigen::Vector3d up = context.has_input("level_from_sensor")
+                                   ? Eigen::Vector3d(context.input<Pose>("level_from_sensor").matrix.block<1, 3>(2, 0).transpose())
+                                   : Eigen::Vector3d::UnitZ();
+    const double lean = std::acos(std::clamp(up.dot(R.col(2)), -1.0, 1.0)) * 180.0 / M_PI;
     std::string json = "{\"foot_point_m\": " + vec(foot) + ", \"face_normal\": " + vec(R.col(1)) +
                        ", \"up_axis\": " + vec(R.col(2)) + ", \"lean_deg\": " + std::to_string(lean) +
                        ", \"width_between_rail_centres_m\": " + std::to_string(2 * rail_x) +

@@ -1,27 +1,69 @@
 // verification.model_coverage: is there a ladder at this pose? The part of
-// the posed model the sensor should see (view-aware: normals facing the
-// sensor, inside its range) is compared with the scene: `coverage` is the
-// share of those model points with a scene point within `inlier_m`. A
-// ladder is declared found when enough of it is there, and the result says
-// why not otherwise. This is what lets a graph say `found: false` for a
-// scan with no ladder, instead of returning its best guess.
+// the posed model the sensor could see is compared with the scene:
+// `coverage` is the share of those model points with a scene point within
+// `inlier_m` (wider with range). "Could see" means facing the sensor, in
+// range and, given the whole scan as `view`, with a beam that passed near
+// it and no nearer return in front of it: a ladder behind a drum, cut off
+// by the field of view or seen between a lidar's rings is judged on what
+// can be seen of it, and refused when that is too little to tell. The
+// model's holes must be empty (a wall is not a ladder).
+//
+// Along the rails a ladder repeats itself every rung pitch, so the pose
+// one pitch up and one down are judged too. Only the rails' ends tell them
+// apart: model points beyond the ladder's real ends find nothing, and the
+// rail seen past the model's ends fills samples placed there. When a
+// shifted pose fits clearly better, the pose is wrong and `found` is false;
+// when the scan cannot tell them apart (both ends out of view), the ladder
+// is found, and `origin` says the origin along the rails is ambiguous by
+// the pitch, and where it was taken from.
 //
 //   - id: verify
 //     type: verification.model_coverage
 //     params: {inlier_m: 0.03, min_coverage: 0.5}
+//   edges: [level.out -> verify.view, planes.floor_z_m -> verify.floor_z]
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
+#include <optional>
 
 #include "../common/depth_buffer.hpp"
+#include "../common/ladder_dimensions.hpp"
 #include "../common/nearest_distances.hpp"
 #include "../common/pcl_conversions.hpp"
+#include "../common/sensor_view.hpp"
 #include "../common/visible_model.hpp"
 #include "ladderflow/plugin.hpp"
 
 namespace ladderflow {
 namespace {
+
+// What the scan shows of one posed model.
+struct Judgement {
+  std::size_t facing = 0, expected = 0, confirmed = 0, hidden = 0, unsampled = 0;
+  std::size_t holes = 0, holes_filled = 0, holes_self_hidden = 0, holes_unseen = 0;
+  std::size_t ends = 0, ends_filled = 0;
+  double coverage() const { return expected ? static_cast<double>(confirmed) / static_cast<double>(expected) : 0.0; }
+  double occupancy(std::size_t min_holes) const {
+    return holes >= min_holes ? static_cast<double>(holes_filled) / static_cast<double>(holes) : 0.0;
+  }
+  double end_fill(std::size_t min_ends) const {
+    return ends >= min_ends ? static_cast<double>(ends_filled) / static_cast<double>(ends) : 0.0;
+  }
+};
+
+Eigen::Matrix4d shifted(const Eigen::Matrix4d& pose, double along_z) {
+  Eigen::Matrix4d out = pose;
+  out.topRightCorner<3, 1>() += along_z * pose.block<3, 1>(0, 2);
+  return out;
+}
+
+std::string fixed(double v, int digits = 3) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.*f", digits, v);
+  return text;
+}
 
 class ModelCoverage : public Node {
  public:
@@ -31,9 +73,16 @@ class ModelCoverage : public Node {
     c.input("scene", PortType::Cloud, "scene points near the pose, sensor frame");
     c.input("pose", PortType::Pose, "the T_sensor_model to check");
     c.optional_input("hypothesis", PortType::Boolean, "false skips the check (no pose was found)");
+    c.optional_input("view", PortType::Cloud,
+                     "the whole scan, sensor frame: model points no beam passed near, or behind a return nearer than the "
+                     "model, are not expected");
+    c.optional_input("sensor_from_level", PortType::Pose,
+                     "T_sensor_level when pose and scene are in a level frame (geometry.gravity_frame); identity if absent");
+    c.optional_input("floor_z", PortType::Scalar, "floor height (NaN: unknown): says whether an ambiguous origin stands on it");
     c.output("found", PortType::Boolean, "coverage and point count pass their thresholds");
     c.output("score", PortType::Scalar, "coverage, 0 to 1");
     c.output("reason", PortType::String, "why the ladder was or was not accepted");
+    c.output("origin", PortType::String, "JSON: whether the scan decides the origin along the rails, and by what step it is ambiguous");
     c.real("inlier_m", 0.03, "a model point is confirmed by a scene point this close").range(1e-4, 1).with_unit("m");
     c.real("angular_step_deg", 0.6,
            "the sensor's coarsest angular step: far away its samples are sparser than inlier_m, so a model point "
@@ -48,6 +97,11 @@ class ModelCoverage : public Node {
               "judge: the hole test is then skipped, and the result says so")
         .range(0, 1e9);
     c.real("max_range_m", 30, "model points beyond the sensor's range are not expected").range(0.1, 1e4).with_unit("m");
+    c.real("occlusion_margin_m", 0.25, "a return this much nearer than the model (and the model point) hides the point: less would let a surface seen at a grazing angle, whose returns spread in range, hide a model lying along it").range(0, 10).with_unit("m");
+    c.boolean("shift_check", true, "judge the pose a rung pitch up and down too (the rails' ends decide between them)");
+    c.real("shift_margin", 0.05, "a shifted pose fitting better by more than this refuses the pose; within it, the "
+           "origin along the rails is ambiguous").range(0, 1);
+    c.integer("min_end_samples", 5, "fewer samples beyond the rails' ends in view do not judge them").range(1, 1e9);
     return c;
   }
 
@@ -60,88 +114,194 @@ class ModelCoverage : public Node {
     hole_grid_ = p.real("hole_grid_m");
     max_hole_occupancy_ = p.real("max_hole_occupancy");
     min_hole_samples_ = static_cast<std::size_t>(p.integer("min_hole_samples"));
+    margin_ = p.real("occlusion_margin_m");
+    shift_check_ = p.boolean("shift_check");
+    shift_margin_ = p.real("shift_margin");
+    min_end_samples_ = static_cast<std::size_t>(p.integer("min_end_samples"));
   }
 
   void process(ProcessContext& context) override {
     const auto& model = context.input<PointCloud>("model");
     const auto& scene = context.input<PointCloud>("scene");
     const Eigen::Matrix4d& pose = context.input<Pose>("pose").matrix;
+    std::string origin = "{\"along_rails\": \"not judged\"}";
     auto finish = [&](bool found, double score, std::string reason) {
       context.note(reason);
       context.output("found", found);
       context.output("score", score);
       context.output("reason", std::move(reason));
+      context.output("origin", origin);
     };
     if (context.has_input("hypothesis") && !context.input<bool>("hypothesis"))
       return finish(false, 0.0, "no ladder-shaped cluster in the scan");
-    const PosedPoints visible = visible_model_points(model, pose);
-    std::vector<Eigen::Vector3f> expected;
-    for (const auto& p : visible.points)
-      if (p.norm() < max_range_) expected.push_back(p);
-    if (expected.size() < min_visible_)
-      return finish(false, 0.0, "only " + std::to_string(expected.size()) + " model points would be visible at this pose");
     if (scene.size() == 0) return finish(false, 0.0, "no scene points near the pose");
     const NearestDistances<pcl::PointXYZ> nearest(pcl_bridge::to_pcl(scene));
-    const auto inlier_at = [&](const Eigen::Vector3d& p) { return std::max(inlier_, 0.8 * p.norm() * angular_step_); };
-    std::size_t confirmed = 0;
-    double widest = inlier_;
-    const std::vector<float> expected_squared = nearest.squared_at(expected);
-    for (std::size_t k = 0; k < expected.size(); ++k) {
-      const double r = inlier_at(expected[k].cast<double>());
-      widest = std::max(widest, r);
-      confirmed += expected_squared[k] <= r * r;
+    const LadderDimensions dims = ladder_dimensions(model.points);
+    std::unique_ptr<SensorView> view;
+    Eigen::Matrix3f to_sensor_frame = Eigen::Matrix3f::Identity();
+    if (context.has_input("sensor_from_level"))
+      to_sensor_frame = context.input<Pose>("sensor_from_level").matrix.topLeftCorner<3, 3>().cast<float>();
+    if (context.has_input("view")) {
+      const Eigen::Vector3f middle = (pose * Eigen::Vector4d(0, 0, 0.5 * (dims.bottom_z + dims.top_z), 1)).head<3>().cast<float>();
+      const double reach = 0.5 * std::hypot(dims.top_z - dims.bottom_z, 2 * dims.rail_x) + 0.5;
+      const double cone = middle.norm() > reach ? std::asin(reach / middle.norm()) + 0.05 : M_PI;
+      view = std::make_unique<SensorView>(context.input<PointCloud>("view").points, to_sensor_frame * middle, cone);
     }
-    const double coverage = static_cast<double>(confirmed) / static_cast<double>(expected.size());
+    // The widest confirmation distance at this pose: hole samples keep clear of the model by more.
+    double widest = inlier_;
+    for (const auto& p : model.points)
+      widest = std::max(widest, inlier_at((pose * p.cast<double>().homogeneous()).head<3>().cast<float>()));
+    const std::vector<Eigen::Vector3f> holes = hole_samples(model, widest);
+    // The rails' face toward the sensor: samples inside a rail would be hidden by its own front.
+    const Eigen::Vector3d to_sensor = -(pose.topLeftCorner<3, 3>().transpose() * pose.topRightCorner<3, 1>());
+    const std::vector<Eigen::Vector3f> ends = end_samples(dims, to_sensor.y() >= 0 ? dims.front_y : dims.back_y);
+
+    const Sight sight{view.get(), to_sensor_frame};
+    const Judgement j = judge(model, pose, nearest, sight, holes, ends);
+    if (j.expected < min_visible_)
+      return finish(false, 0.0, "only " + std::to_string(j.expected) + " model points would be visible at this pose" + sight_text(j));
+    const double coverage = j.coverage();
+    const double occupancy = j.occupancy(min_hole_samples_);
+    const bool judge_holes = j.holes >= min_hole_samples_;
+    char coverage_text[200], holes_text[200];
+    std::snprintf(coverage_text, sizeof(coverage_text),
+                  "%.0f%% of %zu visible model points confirmed within %.0f mm or more with range (need %.0f%%)%s; ",
+                  100 * coverage, j.expected, 1000 * inlier_, 100 * min_coverage_, sight_text(j).c_str());
+    if (judge_holes)
+      std::snprintf(holes_text, sizeof(holes_text), "%.0f%% of %zu hole samples filled (allow %.0f%%; %zu hidden by the model)",
+                    100 * occupancy, j.holes, 100 * max_hole_occupancy_, j.holes_self_hidden);
+    else
+      std::snprintf(holes_text, sizeof(holes_text), "holes not judged: %zu in view, %zu hidden by the model (seen near edge on)",
+                    j.holes, j.holes_self_hidden);
+    bool found = coverage >= min_coverage_ && occupancy <= max_hole_occupancy_;
+    std::string reason = std::string(coverage_text) + holes_text;
+    const double score = found ? coverage : std::min(coverage, 1.0 - occupancy);
+
+    if (found && shift_check_ && dims.pitch > 0) {
+      const double fit = coverage - occupancy - j.end_fill(min_end_samples_);
+      double best_other = -1e9, closest = 1e9;
+      int best_k = 0;
+      std::string fits = "\"fit\": " + fixed(fit);
+      for (int k : {-1, 1}) {
+        const Judgement s = judge(model, shifted(pose, k * dims.pitch), nearest, sight, holes, ends);
+        const double f = s.expected >= min_visible_ ? s.coverage() - s.occupancy(min_hole_samples_) - s.end_fill(min_end_samples_) : -1;
+        fits += std::string(", \"fit_") + (k < 0 ? "down" : "up") + "\": " + fixed(f);
+        if (f > best_other) best_other = f, best_k = k;
+        closest = std::min(closest, std::abs(f - fit));
+      }
+      const double floor_z = context.has_input("floor_z") ? context.input<double>("floor_z") : std::nan("");
+      const bool on_floor = std::isfinite(floor_z) && std::abs(pose(2, 3) - floor_z) < 0.05;
+      const std::string step = "\"step_m\": " + fixed(dims.pitch);
+      if (best_other > fit + shift_margin_) {
+        found = false;
+        reason += "; the pose one rung pitch " + std::string(best_k < 0 ? "down" : "up") + " the rails fits better (" +
+                  fixed(best_other, 2) + " against " + fixed(fit, 2) + "): the origin along the rails is wrong";
+        origin = "{\"along_rails\": \"contradicted\", " + step + ", " + fits + "}";
+      } else if (closest <= shift_margin_) {
+        const std::string from = on_floor ? "the floor: the ladder is taken to stand on it" : "the fit: nothing in view decides it";
+        reason += "; origin along the rails ambiguous by " + fixed(dims.pitch, 2) + " m (neither end of the rails in view), taken from " + from;
+        origin = "{\"along_rails\": \"ambiguous\", " + step + ", \"origin_from\": \"" + (on_floor ? "floor" : "fit") + "\", " + fits + "}";
+      } else {
+        origin = "{\"along_rails\": \"decided\", \"decided_by\": \"the rails' ends in view\", " + step + ", " + fits + "}";
+      }
+    }
+    finish(found, found ? score : std::min(score, coverage), reason);
+  }
+
+ private:
+  double inlier_at(const Eigen::Vector3f& p) const { return std::max(inlier_, 0.8 * p.norm() * angular_step_); }
+
+  static std::string sight_text(const Judgement& j) {
+    if (!j.hidden && !j.unsampled) return "";
+    return " (of " + std::to_string(j.facing) + " facing the sensor, " + std::to_string(j.hidden) + " behind nearer returns, " +
+           std::to_string(j.unsampled) + " where no beam passed)";
+  }
+
+  // The scan's view, and the rotation from the pose's frame to the sensor's.
+  struct Sight {
+    const SensorView* view;
+    Eigen::Matrix3f to_sensor_frame;
+  };
+
+  Judgement judge(const PointCloud& model, const Eigen::Matrix4d& pose, const NearestDistances<pcl::PointXYZ>& nearest,
+                  const Sight& sight, const std::vector<Eigen::Vector3f>& holes,
+                  const std::vector<Eigen::Vector3f>& ends) const {
+    Judgement j;
+    const PosedPoints visible = visible_model_points(model, pose);
+    // The model's own front: a return only hides what lies behind the
+    // model's nearest surface too (a post where the near rail would be
+    // does not excuse the rest of the ladder).
+    const DepthBuffer model_front(visible.points, hole_grid_ / std::max(0.1, pose.topRightCorner<3, 1>().norm()));
+    std::vector<Eigen::Vector3f> expected;
+    const auto in_sight = [&](const Eigen::Vector3f& p, std::size_t* hidden, std::size_t* unsampled) {
+      if (p.norm() >= max_range_) return false;
+      if (!sight.view) return true;
+      switch (sight.view->sight(sight.to_sensor_frame * p, inlier_at(p), margin_, model_front.nearest(p))) {
+        case SensorView::Sight::Hidden: return ++*hidden, false;
+        case SensorView::Sight::Unsampled: return ++*unsampled, false;
+        default: return true;
+      }
+    };
+    for (const auto& p : visible.points) {
+      ++j.facing;
+      if (in_sight(p, &j.hidden, &j.unsampled)) expected.push_back(p);
+    }
+    j.expected = expected.size();
+    const std::vector<float> squared = nearest.squared_at(expected);
+    for (std::size_t k = 0; k < expected.size(); ++k) {
+      const double r = inlier_at(expected[k]);
+      j.confirmed += squared[k] <= r * r;
+    }
     // The holes: scene points there mean a surface where the model is open.
     // Holes the model itself hides (behind the near rail, seen near edge
     // on) are not judged: the scan cannot show them open.
     const DepthBuffer model_depth(expected, hole_grid_ / std::max(0.1, pose.topRightCorner<3, 1>().norm()));
-    std::vector<Eigen::Vector3d> holes_in_range;
-    std::size_t hidden_holes = 0;
-    for (const auto& h : hole_samples(model, widest)) {
-      const Eigen::Vector3d p = (pose * h.cast<double>().homogeneous()).head<3>();
-      if (p.norm() > max_range_) continue;
-      if (model_depth.hidden(p.cast<float>(), 0.01f)) {
-        ++hidden_holes;
+    const auto posed = [&](const Eigen::Vector3f& m) { return (pose * m.cast<double>().homogeneous()).head<3>().cast<float>(); };
+    std::vector<Eigen::Vector3f> open;
+    for (const auto& h : holes) {
+      const Eigen::Vector3f p = posed(h);
+      if (model_depth.hidden(p, 0.01f)) {
+        ++j.holes_self_hidden;
         continue;
       }
-      holes_in_range.push_back(p);
+      std::size_t ignored = 0;
+      if (in_sight(p, &j.holes_unseen, &ignored)) open.push_back(p);
     }
-    const std::size_t holes = holes_in_range.size();
-    std::size_t filled = 0;
-    const std::vector<float> hole_squared = nearest.squared_at(holes_in_range);
-    for (std::size_t k = 0; k < holes; ++k) {
-      const double r = inlier_at(holes_in_range[k]);
-      filled += hole_squared[k] <= r * r;
+    j.holes = open.size();
+    j.holes_filled = filled(nearest, open);
+    // Past the rails' ends: the real rail seen there says the model ends short.
+    std::vector<Eigen::Vector3f> beyond;
+    for (const auto& e : ends) {
+      const Eigen::Vector3f p = posed(e);
+      std::size_t ignored = 0;
+      if (in_sight(p, &ignored, &ignored)) beyond.push_back(p);
     }
-    const bool judge_holes = holes >= min_hole_samples_;
-    const double occupancy = judge_holes ? static_cast<double>(filled) / static_cast<double>(holes) : 0.0;
-    char coverage_text[160], holes_text[200];
-    std::snprintf(coverage_text, sizeof(coverage_text),
-                  "%.0f%% of %zu visible model points confirmed within %.0f mm or more with range (need %.0f%%); ",
-                  100 * coverage, expected.size(), 1000 * inlier_, 100 * min_coverage_);
-    if (judge_holes)
-      std::snprintf(holes_text, sizeof(holes_text), "%.0f%% of %zu hole samples filled (allow %.0f%%; %zu hidden by the model)",
-                    100 * occupancy, holes, 100 * max_hole_occupancy_, hidden_holes);
-    else
-      std::snprintf(holes_text, sizeof(holes_text), "holes not judged: %zu in view, %zu hidden by the model (seen near edge on)",
-                    holes, hidden_holes);
-    const bool found = coverage >= min_coverage_ && occupancy <= max_hole_occupancy_;
-    finish(found, found ? coverage : std::min(coverage, 1.0 - occupancy), std::string(coverage_text) + holes_text);
+    j.ends = beyond.size();
+    j.ends_filled = filled(nearest, beyond);
+    return j;
   }
 
- private:
+  std::size_t filled(const NearestDistances<pcl::PointXYZ>& nearest, const std::vector<Eigen::Vector3f>& points) const {
+    const std::vector<float> squared = nearest.squared_at(points);
+    std::size_t count = 0;
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const double r = inlier_at(points[k]);
+      count += squared[k] <= r * r;
+    }
+    return count;
+  }
+
   // Grid points on the model's plane y = 0, inside its x-z extent, farther
-  // than two grid steps (and than the widest inlier distance, plus a
-  // centimetre) from every model point.
-  std::vector<Eigen::Vector3f> hole_samples(const PointCloud& model, double inlier) const {
+  // than two grid steps (and than the inlier distance, plus a centimetre)
+  // from every model point.
+  std::vector<Eigen::Vector3f> hole_samples(const PointCloud& model, double widest) const {
     std::vector<Eigen::Vector3f> samples;
     if (model.size() == 0) return samples;
     Eigen::Vector3f lo = model.points[0], hi = model.points[0];
     for (const auto& p : model.points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
     const NearestDistances<pcl::PointXYZ> nearest(pcl_bridge::to_pcl(model));
     const float step = static_cast<float>(hole_grid_);
-    const float clearance = std::max(2 * step, static_cast<float>(inlier + 0.01));
+    const float clearance = std::max(2 * step, static_cast<float>(widest + 0.01));
     std::vector<Eigen::Vector3f> grid;
     for (float x = lo.x() + step; x < hi.x() - step; x += step)
       for (float z = lo.z() + step; z < hi.z() - step; z += step) grid.emplace_back(x, 0.f, z);
@@ -151,9 +311,23 @@ class ModelCoverage : public Node {
     return samples;
   }
 
+  // On both rails, on the face at `y`, from 8 cm (clear of the floor's returns) to one rung pitch past each end.
+  std::vector<Eigen::Vector3f> end_samples(const LadderDimensions& d, double y) const {
+    std::vector<Eigen::Vector3f> samples;
+    if (d.pitch <= 0) return samples;
+    const float step = static_cast<float>(hole_grid_);
+    for (float side : {-1.f, 1.f})
+      for (float dz = 0.08f; dz <= d.pitch; dz += step) {
+        samples.emplace_back(side * static_cast<float>(d.rail_x), static_cast<float>(y), static_cast<float>(d.bottom_z) - dz);
+        samples.emplace_back(side * static_cast<float>(d.rail_x), static_cast<float>(y), static_cast<float>(d.top_z) + dz);
+      }
+    return samples;
+  }
+
   double inlier_ = 0.03, angular_step_ = 0.6 * M_PI / 180, min_coverage_ = 0.5, max_range_ = 30, hole_grid_ = 0.03,
-         max_hole_occupancy_ = 0.25;
-  std::size_t min_visible_ = 150, min_hole_samples_ = 60;
+         max_hole_occupancy_ = 0.25, margin_ = 0.25, shift_margin_ = 0.05;
+  std::size_t min_visible_ = 150, min_hole_samples_ = 60, min_end_samples_ = 5;
+  bool shift_check_ = true;
 };
 
 }  // namespace

@@ -1,0 +1,201 @@
+// Which way is up, from a scan: the floor first, the walls when no floor
+// is in view, the sensor's own z when the scan shows neither. Used by
+// geometry.gravity_frame, which turns the scan into a level frame so that
+// no later stage assumes the sensor is level.
+//
+// Planes are fitted on a thinned copy of the scan (one point per 10 cm
+// voxel, so near surfaces do not outvote far ones). A plane below the
+// sensor whose normal is within `max_tilt` of the prior up is a floor
+// candidate; a direction is scored by the area of the planes parallel to it
+// (floor, box tops, ceiling) and square to it (walls, box sides), times a
+// prior that prefers directions near the prior up. The winning floor is
+// refitted on every point of the scan near it, which is what makes the
+// level frame's floor flat to a fraction of a degree.
+#pragma once
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <unordered_set>
+#include <vector>
+
+#include "plane_ransac.hpp"
+
+namespace ladderflow {
+
+struct GravityEstimate {
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();  // sensor frame, unit, against gravity
+  std::string source = "sensor z";                // floor | walls | sensor z
+  double confidence = 0;                          // 0 to 1
+  double floor_area_m2 = 0;
+  double floor_height_m = std::nan("");  // sensor above the floor, along `up`
+  int planes = 0;
+  double runner_up_deg = std::nan("");   // how far the best other direction was
+};
+
+struct GravityOptions {
+  double max_tilt_rad = 50 * M_PI / 180;  // floors farther than this from prior_up are walls
+  double voxel_m = 0.10;
+  double distance_m = 0.06;               // RANSAC inlier distance on the thinned scan
+  double min_area_m2 = 0.5;
+  int max_planes = 8;
+  int iterations = 300;
+  std::size_t max_sample = 40000;         // points looked at before thinning (stride sample)
+  std::uint64_t seed = 1;
+};
+
+namespace gravity_detail {
+
+struct Plane {
+  Eigen::Vector3d normal;  // toward the sensor
+  double offset = 0;       // distance of the sensor from the plane
+  double area = 0;
+};
+
+inline double angle(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::acos(std::clamp(a.dot(b), -1.0, 1.0));
+}
+
+inline std::vector<Eigen::Vector3f> thinned(const std::vector<Eigen::Vector3f>& points, const GravityOptions& o) {
+  const std::size_t stride = std::max<std::size_t>(1, points.size() / std::max<std::size_t>(1, o.max_sample));
+  std::unordered_set<std::uint64_t> seen;
+  std::vector<Eigen::Vector3f> out;
+  for (std::size_t i = 0; i < points.size(); i += stride) {
+    const Eigen::Vector3f& p = points[i];
+    if (!p.allFinite() || p.cwiseAbs().maxCoeff() > 1e4f) continue;
+    const auto cell = [&](float v) { return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(v / o.voxel_m)) + (1 << 20)) & 0x1fffff; };
+    if (seen.insert(cell(p.x()) << 42 | cell(p.y()) << 21 | cell(p.z())).second) out.push_back(p);
+  }
+  return out;
+}
+
+// Least-squares plane through the points of `all` within `distance` of
+// `plane`, normal kept on the sensor's side.
+inline Plane refit(const std::vector<Eigen::Vector3f>& all, const Plane& plane, double distance) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
+  std::size_t count = 0;
+  for (const auto& pf : all) {
+    const Eigen::Vector3d p = pf.cast<double>();
+    if (std::abs(plane.normal.dot(p) + plane.offset) > distance) continue;
+    sum += p, outer += p * p.transpose(), ++count;
+  }
+  if (count < 10) return plane;
+  const Eigen::Vector3d centroid = sum / static_cast<double>(count);
+  const Eigen::Matrix3d covariance = outer / static_cast<double>(count) - centroid * centroid.transpose();
+  Eigen::Vector3d n = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvectors().col(0);
+  if (n.dot(plane.normal) < 0) n = -n;
+  Plane out = plane;
+  out.normal = n;
+  out.offset = -n.dot(centroid);
+  return out;
+}
+
+}  // namespace gravity_detail
+
+// `prior_up`: the sensor's +z when nothing is known, or against a given
+// gravity (then `max_tilt` is how far the floor may be from it).
+inline GravityEstimate estimate_gravity(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3d& prior_up,
+                                        const GravityOptions& o) {
+  using namespace gravity_detail;
+  GravityEstimate out;
+  out.up = prior_up.normalized();
+  std::vector<Eigen::Vector3f> remaining = thinned(points, o);
+  const double cell_area = o.voxel_m * o.voxel_m;
+  std::vector<Plane> planes;
+  for (int k = 0; k < o.max_planes && remaining.size() >= 3; ++k) {
+    const auto fit = PlaneRansac(remaining).fit(static_cast<float>(o.distance_m), o.iterations, o.seed + static_cast<std::uint64_t>(k));
+    if (!fit) break;
+    Plane plane{fit->head<3>().cast<double>(), static_cast<double>((*fit)[3]), 0};
+    if (plane.offset < 0) plane.normal = -plane.normal, plane.offset = -plane.offset;
+    std::vector<Eigen::Vector3f> rest;
+    std::size_t inliers = 0;
+    for (const auto& p : remaining) {
+      if (std::abs(plane.normal.dot(p.cast<double>()) + plane.offset) <= o.distance_m) ++inliers;
+      else rest.push_back(p);
+    }
+    plane.area = static_cast<double>(inliers) * cell_area;
+    if (plane.area < o.min_area_m2) break;
+    planes.push_back(plane);
+    remaining.swap(rest);
+  }
+  out.planes = static_cast<int>(planes.size());
+  if (planes.empty()) return out;
+
+  const double parallel = std::cos(5 * M_PI / 180), square = std::sin(5 * M_PI / 180);
+  const auto support = [&](const Eigen::Vector3d& u) {
+    double s = 0;
+    for (const auto& p : planes) {
+      const double c = std::abs(p.normal.dot(u));
+      if (c > parallel || c < square) s += p.area;
+    }
+    return s;
+  };
+  const auto prior = [&](const Eigen::Vector3d& u) {
+    const double a = angle(u, out.up) / (30 * M_PI / 180);
+    return std::exp(-a * a);
+  };
+  // Floor candidates: planes below the sensor, near enough the prior up.
+  int best = -1;
+  double best_score = 0, runner_score = 0;
+  for (std::size_t i = 0; i < planes.size(); ++i) {
+    if (angle(planes[i].normal, out.up) > o.max_tilt_rad || planes[i].offset < 0.1) continue;
+    const double score = support(planes[i].normal) * prior(planes[i].normal);
+    if (best >= 0 && angle(planes[i].normal, planes[best].normal) < 10 * M_PI / 180) {
+      // The same direction: keep the larger plane (the floor, not a box top).
+      if (planes[i].area > planes[best].area) best = static_cast<int>(i), best_score = std::max(best_score, score);
+      continue;
+    }
+    if (score > best_score) {
+      if (best >= 0) runner_score = best_score, out.runner_up_deg = angle(planes[i].normal, planes[best].normal) * 180 / M_PI;
+      best = static_cast<int>(i), best_score = score;
+    } else if (score > runner_score) {
+      runner_score = score;
+      out.runner_up_deg = angle(planes[i].normal, planes[best].normal) * 180 / M_PI;
+    }
+  }
+  if (best >= 0) {
+    Plane floor = refit(points, planes[best], 0.05);
+    floor = refit(points, floor, 0.03);
+    out.up = floor.normal;
+    out.source = "floor";
+    out.floor_area_m2 = planes[best].area;
+    out.floor_height_m = floor.offset;
+    out.confidence = std::min(1.0, planes[best].area / 2.0) * (1.0 - runner_score / best_score);
+    return out;
+  }
+  // No floor: up is square to every wall (a curved wall gives many strips).
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  double wall_area = 0;
+  for (const auto& p : planes)
+    if (std::abs(p.normal.dot(out.up)) < std::sin(o.max_tilt_rad)) scatter += p.area * p.normal * p.normal.transpose(), wall_area += p.area;
+  if (wall_area <= 0) return out;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(scatter);
+  const Eigen::Vector3d lambda = solver.eigenvalues();  // ascending
+  if (lambda[1] < 0.05 * lambda[2]) return out;          // all walls parallel: up could turn about their normal
+  Eigen::Vector3d up = solver.eigenvectors().col(0);
+  if (up.dot(out.up) < 0) up = -up;
+  if (angle(up, out.up) > o.max_tilt_rad) return out;
+  out.up = up;
+  out.source = "walls";
+  out.confidence = 0.5 * std::min(1.0, wall_area / 4.0) * std::min(1.0, lambda[1] / lambda[2] / 0.3);
+  return out;
+}
+
+// Rows: the level frame's axes in the sensor frame. z is `up`; x is the
+// sensor's x laid level (its y when x points nearly up or down).
+inline Eigen::Matrix3d level_from_sensor(const Eigen::Vector3d& up) {
+  const Eigen::Vector3d z = up.normalized();
+  Eigen::Vector3d x = Eigen::Vector3d::UnitX() - z.x() * z;
+  if (x.norm() < 0.3) x = Eigen::Vector3d::UnitY() - z.y() * z;
+  x.normalize();
+  Eigen::Matrix3d R;
+  R.row(0) = x.transpose();
+  R.row(1) = z.cross(x).transpose();
+  R.row(2) = z.transpose();
+  return R;
+}
+
+}  // namespace ladderflow

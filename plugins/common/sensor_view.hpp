@@ -1,0 +1,119 @@
+// What the sensor saw in each direction: the nearest range of the scan's
+// returns over cells of bearing and elevation around the sensor at the
+// origin, in the sensor's own frame. It answers, for a point a model
+// predicts, whether the scan could have shown it:
+//   - hidden: a return lies in front of it (and in front of the object
+//     being checked, by `margin`): a drum before the ladder;
+//   - unsampled: no beam went there: outside the sensor's vertical field
+//     of view (the elevations the scan's returns span), or between two
+//     lines or rings of the scan (returns just above and just below);
+//   - expected: a beam passed near it. Where a beam inside the field of
+//     view found nothing at all, that is evidence too: nothing is there.
+#pragma once
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace ladderflow {
+
+class SensorView {
+ public:
+  enum class Sight { Expected, Hidden, Unsampled };
+
+  // Only returns within `cone_rad` of `centre`'s direction are kept (the
+  // region a check looks at); every return when `centre` is zero. The
+  // field of view is read from all of them.
+  SensorView(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3f& centre, double cone_rad,
+             double cell_rad = 0.25 * M_PI / 180, double line_gap_rad = 4 * M_PI / 180)
+      : cell_(cell_rad),
+        gap_cells_(static_cast<int>(std::ceil(line_gap_rad / cell_rad))),
+        azimuths_(static_cast<int>(std::ceil(2 * M_PI / cell_rad))),
+        elevations_(static_cast<int>(std::ceil(M_PI / cell_rad)) + 1),
+        nearest_(static_cast<std::size_t>(azimuths_) * static_cast<std::size_t>(elevations_),
+                 std::numeric_limits<float>::infinity()) {
+    const bool everywhere = centre.norm() < 1e-6f || cone_rad >= M_PI;
+    const Eigen::Vector3f axis = everywhere ? Eigen::Vector3f::UnitX() : centre.normalized();
+    const float cos_cone = static_cast<float>(std::cos(std::min(cone_rad, M_PI)));
+    std::vector<int> rows;
+    rows.reserve(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const Eigen::Vector3f& p = points[i];
+      const float range = p.norm();
+      if (!(range > 1e-6f) || !std::isfinite(range)) continue;
+      if (i % 8 == 0) rows.push_back(elevation_cell(p));  // a sample is enough for the field of view
+      if (!everywhere && p.dot(axis) < cos_cone * range) continue;
+      float& cell = nearest_[index(azimuth_cell(p), elevation_cell(p))];
+      cell = std::min(cell, range);
+    }
+    // The field of view: the elevations of all but the outermost 0.1% of returns (of every eighth).
+    if (!rows.empty()) {
+      const std::size_t k = rows.size() / 1000;
+      std::nth_element(rows.begin(), rows.begin() + static_cast<long>(k), rows.end());
+      lowest_ = rows[k];
+      std::nth_element(rows.begin(), rows.end() - 1 - static_cast<long>(k), rows.end());
+      highest_ = rows[rows.size() - 1 - k];
+    }
+  }
+
+  // `lateral_m`: how far from `p`, across the line of sight, a beam may
+  // pass and still count as having looked at it. `front_m`: the range of
+  // the checked object's own nearest surface in p's direction; a return
+  // hides p when it is nearer than that (and than p) by `margin_m`, and
+  // within half the lateral distance of p's line of sight.
+  Sight sight(const Eigen::Vector3f& p, double lateral_m, double margin_m,
+              double front_m = std::numeric_limits<double>::infinity()) const {
+    const double range = p.norm();
+    if (!(range > 1e-6)) return Sight::Unsampled;
+    const double limit = std::min(range, front_m) - margin_m;
+    const double theta = std::min(0.5, lateral_m / range);
+    const int e0 = elevation_cell(p), a0 = azimuth_cell(p);
+    const int de = static_cast<int>(std::ceil(theta / cell_));
+    const int da = azimuth_span(p, theta);
+    const int he = (de + 1) / 2, ha = (da + 1) / 2;
+    bool sampled = false;
+    for (int e = std::max(0, e0 - de); e <= std::min(elevations_ - 1, e0 + de); ++e)
+      for (int a = a0 - da; a <= a0 + da; ++a) {
+        const float r = at(a, e);
+        if (!std::isfinite(r)) continue;
+        if (r < limit && std::abs(e - e0) <= he && std::abs(a - a0) <= ha) return Sight::Hidden;
+        sampled = true;
+      }
+    if (sampled) return Sight::Expected;
+    if (e0 < lowest_ || e0 > highest_) return Sight::Unsampled;
+    // Between two lines of the scan: returns a little above and a little below.
+    const auto any_in_rows = [&](int from, int to) {
+      for (int e = std::max(0, from); e <= std::min(elevations_ - 1, to); ++e)
+        for (int a = a0 - da; a <= a0 + da; ++a)
+          if (std::isfinite(at(a, e))) return true;
+      return false;
+    };
+    if (any_in_rows(e0 + de + 1, e0 + gap_cells_) && any_in_rows(e0 - gap_cells_, e0 - de - 1)) return Sight::Unsampled;
+    return Sight::Expected;
+  }
+
+ private:
+  int azimuth_span(const Eigen::Vector3f& p, double theta) const {
+    const double elevation = std::asin(std::clamp(static_cast<double>(p.z()) / p.norm(), -1.0, 1.0));
+    return std::min(azimuths_ / 2, static_cast<int>(std::ceil(theta / (cell_ * std::max(0.05, std::cos(elevation))))));
+  }
+  float at(int a, int e) const { return nearest_[index((a % azimuths_ + azimuths_) % azimuths_, e)]; }
+  int azimuth_cell(const Eigen::Vector3f& p) const {
+    const int a = static_cast<int>(std::floor((std::atan2(p.y(), p.x()) + M_PI) / cell_));
+    return std::clamp(a, 0, azimuths_ - 1);
+  }
+  int elevation_cell(const Eigen::Vector3f& p) const {
+    const int e = static_cast<int>(std::floor((std::atan2(p.z(), std::hypot(p.x(), p.y())) + M_PI / 2) / cell_));
+    return std::clamp(e, 0, elevations_ - 1);
+  }
+  std::size_t index(int a, int e) const { return static_cast<std::size_t>(e) * static_cast<std::size_t>(azimuths_) + static_cast<std::size_t>(a); }
+
+  double cell_;
+  int gap_cells_, azimuths_, elevations_;
+  int lowest_ = 0, highest_ = 0;
+  std::vector<float> nearest_;
+};
+
+}  // namespace ladderflow

@@ -1,0 +1,138 @@
+// geometry.gravity_frame: turns a scan from the sensor's frame into a level
+// one, so that nothing after it assumes the sensor is level. The level
+// frame keeps the sensor at its origin (a rotation only, so range and
+// bearing stay what the sensor saw); its z is against gravity and its x is
+// the sensor's x laid level. `gravity` is the direction of gravity in the
+// sensor frame, as an IMU or a TF tree gives it (`[x, y, z]`, any length),
+// or `auto`: estimated from the scan (the floor, else the walls, else the
+// sensor's z; plugins/common/gravity_estimate.hpp). A given gravity is
+// still snapped to the floor when a floor plane lies within
+// `floor_snap_deg` of it: the ladder stands on the floor, and a slightly
+// sloped floor or an IMU a degree off must not put its foot in the air.
+// `json` says which was used and how sure it is (the result's `gravity`).
+//
+//   - id: level
+//     type: geometry.gravity_frame
+//     params: {gravity: "${gravity}", seed: "${seed}"}
+//   edges: [scan.out -> level.in]      # level.out, level.sensor_from_level
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+#include "../common/gravity_estimate.hpp"
+#include "ladderflow/plugin.hpp"
+
+namespace ladderflow {
+namespace {
+
+// "auto", or three numbers, with or without brackets and commas.
+bool parse_gravity(const std::string& text, Eigen::Vector3d& g) {
+  std::string t = text;
+  for (char& c : t)
+    if (c == '[' || c == ']' || c == ',') c = ' ';
+  std::istringstream in(t);
+  double v[3];
+  if (!(in >> v[0] >> v[1] >> v[2])) return false;
+  std::string rest;
+  if (in >> rest) return false;
+  g = Eigen::Vector3d(v[0], v[1], v[2]);
+  return g.allFinite() && g.norm() > 1e-9;
+}
+
+std::string vec(const Eigen::Vector3d& v) {
+  char text[96];
+  std::snprintf(text, sizeof(text), "[%.6f, %.6f, %.6f]", v.x(), v.y(), v.z());
+  return text;
+}
+
+class GravityFrame : public Node {
+ public:
+  static Contract contract() {
+    Contract c("geometry.gravity_frame", "Turns a scan into a level frame: gravity given, or estimated from the floor and walls.");
+    c.input("in", PortType::Cloud, "the scan, sensor frame");
+    c.output("out", PortType::Cloud, "the scan in the level frame (sensor at the origin, z against gravity)");
+    c.output("level_from_sensor", PortType::Pose, "T_level_sensor (a rotation)");
+    c.output("sensor_from_level", PortType::Pose, "T_sensor_level, to bring level-frame poses back to the sensor frame");
+    c.output("json", PortType::String, "the gravity used: source, direction in the sensor frame, confidence");
+    c.string("gravity", std::string("auto"), "gravity in the sensor frame, [x, y, z] (only its direction counts), or auto");
+    c.real("max_tilt_deg", 50, "auto: the floor is looked for within this angle of the sensor's z").range(0, 90).with_unit("deg");
+    c.real("floor_snap_deg", 5, "a given gravity is replaced by the floor's normal when one lies this close (0: never)")
+        .range(0, 45).with_unit("deg");
+    c.integer("seed", 1, "seed of the plane fits").range(0, 4294967295.0);
+    return c;
+  }
+
+  void configure(const Params& p) override {
+    const std::string text = p.string("gravity");
+    given_ = text != "auto";
+    if (given_ && !parse_gravity(text, gravity_))
+      throw std::invalid_argument("gravity must be auto or a direction [x, y, z] (not all zero), not '" + text + "'");
+    options_.max_tilt_rad = p.real("max_tilt_deg") * M_PI / 180;
+    snap_ = p.real("floor_snap_deg") * M_PI / 180;
+    options_.seed = static_cast<std::uint64_t>(p.integer("seed"));
+  }
+
+  void process(ProcessContext& context) override {
+    const auto& cloud = context.input<PointCloud>("in");
+    GravityEstimate estimate;
+    std::string source;
+    if (given_) {
+      const Eigen::Vector3d up = -gravity_.normalized();
+      estimate.up = up;
+      source = "given";
+      if (snap_ > 0) {
+        GravityOptions snap = options_;
+        snap.max_tilt_rad = snap_;
+        const GravityEstimate floor = estimate_gravity(cloud.points, up, snap);
+        if (floor.source == "floor") {
+          estimate = floor;
+          char text[80];
+          std::snprintf(text, sizeof(text), "given, snapped to the floor %.2f deg from it",
+                        std::acos(std::clamp(floor.up.dot(up), -1.0, 1.0)) * 180 / M_PI);
+          source = text;
+        }
+      }
+      if (source == "given") estimate.confidence = 1;
+    } else {
+      estimate = estimate_gravity(cloud.points, Eigen::Vector3d::UnitZ(), options_);
+      source = estimate.source;
+    }
+    const Eigen::Matrix3d R = level_from_sensor(estimate.up);
+    Pose level, sensor;
+    level.matrix.topLeftCorner<3, 3>() = R;
+    sensor.matrix.topLeftCorner<3, 3>() = R.transpose();
+    const Eigen::Matrix3f Rf = R.cast<float>();
+    PointCloud out;
+    out.points.reserve(cloud.size());
+    for (const auto& p : cloud.points) out.points.push_back(Rf * p);
+    if (cloud.has_normals())
+      for (const auto& n : cloud.normals) out.normals.push_back(Rf * n);
+
+    const double tilt = std::acos(std::clamp(estimate.up.z(), -1.0, 1.0)) * 180 / M_PI;
+    char line[200];
+    std::snprintf(line, sizeof(line), "gravity %s: %s, tilt %.1f deg from the sensor's z, confidence %.2f", vec(-estimate.up).c_str(),
+                  source.c_str(), tilt, estimate.confidence);
+    context.note(line);
+    std::ostringstream json;
+    json << "{\"source\": \"" << source << "\", \"direction_sensor\": " << vec(-estimate.up) << ", \"tilt_deg\": " << tilt
+         << ", \"confidence\": " << estimate.confidence << ", \"planes\": " << estimate.planes;
+    if (estimate.source == "floor")
+      json << ", \"floor_area_m2\": " << estimate.floor_area_m2 << ", \"sensor_above_floor_m\": " << estimate.floor_height_m;
+    json << "}";
+    context.output("out", std::move(out));
+    context.output("level_from_sensor", level);
+    context.output("sensor_from_level", sensor);
+    context.output("json", json.str());
+  }
+
+ private:
+  bool given_ = false;
+  Eigen::Vector3d gravity_ = -Eigen::Vector3d::UnitZ();
+  GravityOptions options_;
+  double snap_ = 5 * M_PI / 180;
+};
+
+}  // namespace
+LADDERFLOW_REGISTER_NODE(GravityFrame)
+}  // namespace ladderflow
