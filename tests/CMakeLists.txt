@@ -25,6 +25,8 @@ add_executable(ladderflow_tests
   unit/test_feature_plugins.cpp
   unit/test_ladder_plugins.cpp
   simulation/test_simulation.cpp
+  simulation/test_sensor_attitudes.cpp
+  simulation/test_simulation_cli.cpp
   graphs/test_ladder_graphs.cpp)
 target_link_libraries(ladderflow_tests PRIVATE ladderflow_framework ladderflow_simulation ladderflow_evaluation
   GTest::gtest_main nlohmann_json::nlohmann_json)

@@ -30,6 +30,11 @@ struct SceneRun {
   eval::PoseError error;
   bool has_error = false;
   std::vector<eval::PoseError> pass_errors;  // of each pass's pose
+  // What the scan was taken with and of, for breakdowns (from the truth).
+  double tilt_deg = 0;
+  std::string sensor_type = "line_scanner";
+  std::string mounting = "none";  // of the first ladder: free, fixed; none without a ladder
+  std::string wall = "none";
   double ms = 0;           // whole graph
   double ms_no_io = 0;     // io.* nodes (file reading) left out
   std::map<std::string, double> node_ms;
@@ -148,7 +153,9 @@ nlohmann::json summarize(const std::string& graph_path, const std::vector<SceneR
     nlohmann::json list = nlohmann::json::array();
     for (const auto& run : runs) {
       nlohmann::json r{{"name", run.name}, {"repeat", run.repeat}, {"has_ladder", run.has_ladder}, {"found", run.found},
-                       {"success", run.success}, {"score", run.score}, {"time_ms", run.ms}, {"time_without_io_ms", run.ms_no_io}};
+                       {"success", run.success}, {"score", run.score}, {"time_ms", run.ms}, {"time_without_io_ms", run.ms_no_io},
+                       {"tilt_deg", run.tilt_deg}, {"sensor_type", run.sensor_type}, {"mounting", run.mounting},
+                       {"wall", run.wall}};
       if (run.has_error) {
         r["position_error_m"] = run.error.position_m;
         r["position_error_xyz_m"] = {run.error.position_xyz_m.x(), run.error.position_xyz_m.y(), run.error.position_xyz_m.z()};
@@ -165,11 +172,37 @@ nlohmann::json summarize(const std::string& graph_path, const std::vector<SceneR
   }
 }
 
+// The truth's gravity direction in the sensor frame; a truth file written
+// before it was recorded has the sensor's angles (pitch at least) instead.
+Eigen::Vector3d truth_gravity(const nlohmann::json& truth) {
+  if (truth.contains("gravity_sensor")) {
+    const auto& g = truth.at("gravity_sensor");
+    return Eigen::Vector3d(g.at(0).get<double>(), g.at(1).get<double>(), g.at(2).get<double>());
+  }
+  const auto& sensor = truth.at("sensor");
+  auto angle = [&](const char* key) { return sensor.value(key, 0.0) * M_PI / 180.0; };
+  const Eigen::Matrix3d floor_sensor = (Eigen::AngleAxisd(angle("yaw_deg"), Eigen::Vector3d::UnitZ()) *
+                                        Eigen::AngleAxisd(angle("pitch_deg"), Eigen::Vector3d::UnitY()) *
+                                        Eigen::AngleAxisd(angle("roll_deg"), Eigen::Vector3d::UnitX()))
+                                           .toRotationMatrix();
+  return floor_sensor.transpose() * Eigen::Vector3d(0, 0, -1);
+}
+
+// A graph parameter's text for a direction: "[x, y, z]".
+std::string vector_text(const Eigen::Vector3d& v) {
+  const Eigen::Vector3d u = v + Eigen::Vector3d::Zero();  // -0 becomes 0
+  char text[96];
+  std::snprintf(text, sizeof(text), "[%.9g, %.9g, %.9g]", u.x(), u.y(), u.z());
+  return text;
+}
+
 const char* kHelp =
     "usage: ladderflow eval GRAPH.yaml [GRAPH.yaml]... --scenes DIR [--param NAME=VALUE]... [--repeat N]\n"
-    "                      [--output FILE.json] [--paper-table] [--threads N] [--quiet]\n"
+    "                      [--gravity truth] [--output FILE.json] [--paper-table] [--threads N] [--quiet]\n"
     "Runs the graph on every DIR/*.truth.json scan (parameter `scene` set to its scan,\n"
-    "`seed` to the base seed + repeat), scores each estimate modulo the model's\n"
+    "`seed` to the base seed + repeat, `model` to the scan's own ladder model when its\n"
+    "truth names one; with --gravity truth, `gravity` to the truth's gravity direction\n"
+    "in the sensor frame, as [x, y, z]), scores each estimate modulo the model's\n"
     "symmetries, and prints a line per run and a summary. --paper-table prints the\n"
     "layout of the paper's Tables 1 to 3 (means over the repeats, per scene). With several\n"
     "graphs, each scan is run through each graph in turn, and a comparison (time ratios\n"
@@ -178,7 +211,7 @@ const char* kHelp =
 }  // namespace
 
 int command_eval(const Args& args) {
-  const auto line = parse_command_line(args, {"scenes", "param", "repeat", "output", "threads", "plugin-path"},
+  const auto line = parse_command_line(args, {"scenes", "param", "repeat", "output", "threads", "gravity", "plugin-path"},
                                        {"help", "paper-table", "quiet"});
   if (line.flag("help")) {
     std::cout << kHelp;
@@ -203,6 +236,11 @@ int command_eval(const Args& args) {
   if (truths.empty()) throw UsageError(dir + ": no *.truth.json files (make them with ladderflow simulate)");
 
   auto params = line.graph_params();
+  const std::string gravity = line.option("gravity");
+  if (!gravity.empty() && gravity != "truth")
+    throw UsageError("--gravity takes 'truth' (each scan's true gravity direction), not '" + gravity + "'");
+  if (!gravity.empty() && params.count("gravity"))
+    throw UsageError("give either --gravity truth or --param gravity=..., not both");
   int base_seed = 1;
   if (params.count("seed")) base_seed = std::atoi(params["seed"].c_str());
 
@@ -213,15 +251,28 @@ int command_eval(const Args& args) {
   std::vector<std::vector<SceneRun>> runs_by_graph(graph_paths.size());
   for (const auto& truth_path : truths) {
     nlohmann::json truth;
-    std::string scan;
+    std::string scan, model_file, sensor_type = "line_scanner", mounting = "none", wall = "none";
     bool has_ladder = false;
+    Eigen::Vector3d gravity_sensor;
+    double tilt_deg = 0;
     try {
       std::ifstream in(truth_path);
       truth = nlohmann::json::parse(in);
       scan = (truth_path.parent_path() / truth.at("scan").get<std::string>()).string();
       has_ladder = !truth.at("ladders").empty();
       truth.at("name").get<std::string>();
-      if (has_ladder) matrix_from_json(truth["ladders"][0].at("T_sensor_model"));
+      gravity_sensor = truth_gravity(truth).normalized();
+      tilt_deg = truth.contains("tilt_deg") ? truth["tilt_deg"].get<double>()
+                                            : std::acos(std::clamp(-gravity_sensor.z(), -1.0, 1.0)) * 180.0 / M_PI;
+      sensor_type = truth.at("sensor").value("type", sensor_type);
+      if (has_ladder) {
+        const auto& ladder = truth["ladders"][0];
+        matrix_from_json(ladder.at("T_sensor_model"));
+        mounting = ladder.value("mounting", std::string("free"));
+        wall = ladder.value("wall", wall);
+        if (ladder.contains("model_file"))
+          model_file = (truth_path.parent_path() / ladder["model_file"].get<std::string>()).string();
+      }
     } catch (const std::exception& e) {
       throw RunError(truth_path.string() + ": cannot read the truth file: " + e.what());
     }
@@ -230,6 +281,10 @@ int command_eval(const Args& args) {
         auto run_params = params;
         run_params["scene"] = scan;
         run_params["seed"] = std::to_string(base_seed + r);
+        // The scan's own ladder, when it is not the default model: a tall
+        // fixed ladder must be matched against itself.
+        if (!model_file.empty()) run_params["model"] = model_file;
+        if (!gravity.empty()) run_params["gravity"] = vector_text(gravity_sensor);
         GraphSession session;
         session.graph = validate_graph(definitions[g], registry, run_params);
         Executor executor(session.graph);
@@ -238,10 +293,14 @@ int command_eval(const Args& args) {
         const RunResult result = executor.run(options);
         const auto json = result_to_json(session.graph, result);
 
-      SceneRun run;
+        SceneRun run;
         run.name = truth.at("name").get<std::string>();
         run.repeat = r;
         run.has_ladder = has_ladder;
+        run.tilt_deg = tilt_deg;
+        run.sensor_type = sensor_type;
+        run.mounting = mounting;
+        run.wall = wall;
         run.found = json["found"].get<bool>();
         run.score = json["score"].is_number() ? json["score"].get<double>() : NAN;
         run.ms = result.total_ms;

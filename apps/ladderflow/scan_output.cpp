@@ -63,7 +63,7 @@ ScanFiles write_scan_files(PluginRegistry& registry, const sim::Scene& scene, co
   truth["scan"] = scene.name + ".pcd";
   truth["points"] = scan.cloud.size();
   truth["sensor"] = sensor_json(scene);
-  const Eigen::Vector3d gravity = scene.gravity_sensor();
+  const Eigen::Vector3d gravity = scene.gravity_sensor() + Eigen::Vector3d::Zero();  // -0 becomes 0
   truth["gravity_sensor"] = {gravity.x(), gravity.y(), gravity.z()};
   truth["tilt_deg"] = scene.tilt_deg();
   truth["T_floor_sensor"] = matrix_to_json(scene.floor_sensor().matrix());

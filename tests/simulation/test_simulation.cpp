@@ -92,7 +92,7 @@ TEST(Simulator, SameSeedSameScanAndNothingPastMaximumRange) {
 TEST(Simulator, BadSceneYamlNamesFileLineAndColumn) {
   const std::vector<std::pair<std::string, std::string>> cases{
       {"ladders:\n  - {position_m: [1, 2, 3]}\n", "s.yaml:2:18: position_m must be a list of 2 numbers"},
-      {"objects:\n  - {type: crate, center_m: [1, 1, 1]}\n", "s.yaml:2:12: unknown object type 'crate' (expected box, wall, drum, pipe)"},
+      {"objects:\n  - {type: crate, center_m: [1, 1, 1]}\n", "s.yaml:2:12: unknown object type 'crate' (expected box, wall, drum, pipe, curved_wall)"},
       {"sensor: {height_m: -1}\n", "s.yaml:1:20: height_m must be positive"},
       {"sensor: {hieght_m: 1}\n", "s.yaml:1:10: unknown key 'hieght_m' in sensor"},
       {"ladders: [{lean_deg: 80}]\n", "s.yaml:1:22: lean_deg must be from 0 to 45"},
