@@ -179,7 +179,7 @@ Eigen::Vector3d truth_gravity(const nlohmann::json& truth) {
     const auto& g = truth.at("gravity_sensor");
     return Eigen::Vector3d(g.at(0).get<double>(), g.at(1).get<double>(), g.at(2).get<double>());
   }
-  const auto& sensor = truth.at("sensor");
+  const auto sensor = truth.value("sensor", nlohmann::json::object());
   auto angle = [&](const char* key) { return sensor.value(key, 0.0) * M_PI / 180.0; };
   const Eigen::Matrix3d floor_sensor = (Eigen::AngleAxisd(angle("yaw_deg"), Eigen::Vector3d::UnitZ()) *
                                         Eigen::AngleAxisd(angle("pitch_deg"), Eigen::Vector3d::UnitY()) *
@@ -264,7 +264,7 @@ int command_eval(const Args& args) {
       gravity_sensor = truth_gravity(truth).normalized();
       tilt_deg = truth.contains("tilt_deg") ? truth["tilt_deg"].get<double>()
                                             : std::acos(std::clamp(-gravity_sensor.z(), -1.0, 1.0)) * 180.0 / M_PI;
-      sensor_type = truth.at("sensor").value("type", sensor_type);
+      sensor_type = truth.value("sensor", nlohmann::json::object()).value("type", sensor_type);
       if (has_ladder) {
         const auto& ladder = truth["ladders"][0];
         matrix_from_json(ladder.at("T_sensor_model"));
