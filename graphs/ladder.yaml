@@ -43,6 +43,12 @@ nodes:
   - id: planes
     type: filters.remove_planes
     params: {distance_m: 0.02, min_area_m2: 1.5, max_kept_planes: 3, max_fit_points: 4000, max_iterations: 150, cell_m: 0.03, noise_adaptive: true, ransac: own, seed: "${seed}"}
+  - id: veil_normals             # the mixed pixels behind every depth edge are a sheet along the beams:
+    type: features.normals       # a ladder in front of a wall would otherwise look as thick as the gap
+    params: {radius_m: 0.08, viewpoint_m: [0, 0, 0]}
+  - id: veil
+    type: filters.remove_veil_points
+    params: {max_cosine: 0.2}
   - id: nonplanar
     type: filters.remove_large_clusters
     params: {tolerance_m: 0.05, max_thickness_m: 0.10, min_extent_m: 0.3}
@@ -95,7 +101,9 @@ edges:
   - level.out -> search_volume.in
   - search_volume.out -> downsample.in
   - downsample.out -> planes.in
-  - planes.out -> nonplanar.in
+  - planes.out -> veil_normals.in
+  - veil_normals.out -> veil.in
+  - veil.out -> nonplanar.in
   - planes.noise_sigma_m -> nonplanar.noise_sigma
   - nonplanar.out -> patches.in
   - patches.out -> noise.in

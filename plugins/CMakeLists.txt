@@ -38,6 +38,7 @@ ladderflow_add_plugin(filters SOURCES
   filters/remove_small_patches.cpp
   filters/remove_outliers.cpp
   filters/facing_viewpoint.cpp
+  filters/remove_veil_points.cpp
   LIBRARIES ${LADDERFLOW_PCL_LIBRARIES})
 
 ladderflow_add_plugin(features SOURCES

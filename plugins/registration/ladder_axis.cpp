@@ -32,12 +32,14 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <optional>
 
 
 #include "../common/cluster_tolerance.hpp"
 #include "../common/euclidean_clusters.hpp"
 #include "../common/nearest_distances.hpp"
+#include "../common/plane_ransac.hpp"
 #include "../common/point_shape.hpp"
 #include "../common/visible_model.hpp"
 #include "ladderflow/plugin.hpp"
@@ -137,7 +139,8 @@ class LadderAxis : public Node {
     c.integer("min_points", 40, "smallest cluster considered").range(3, 1e9);
     c.real("max_lean_deg", 30, "largest angle between the ladder's long axis and up (gravity prior)").range(0, 90).with_unit("deg");
     c.real("width_tolerance", 0.35, "relative difference allowed between a cluster's (or a rail pair's) width and the model's").range(0, 10);
-    c.real("min_height_fraction", 0.3, "a cluster must be at least this share of the model's height").range(0, 10);
+    c.real("min_height_fraction", 0.3, "a cluster must be at least this share of the model's height...").range(0, 10);
+    c.real("min_height_m", 1.0, "... or at least this tall (a tall ladder seen close up shows only part of it)").range(0, 100).with_unit("m");
     c.real("max_overreach_m", 0.6, "standing on the floor, a cluster may reach at most this far above the model's top").range(0, 100).with_unit("m");
     c.real("max_rail_angle_deg", 10, "largest angle between the two rails of a pair").range(0, 90).with_unit("deg");
     c.boolean("single_rails", false, "also make a hypothesis from each lone rail-thin upright cluster (ladders seen edge on)");
@@ -150,6 +153,7 @@ class LadderAxis : public Node {
     max_lean_ = p.real("max_lean_deg") * M_PI / 180.0;
     width_tolerance_ = p.real("width_tolerance");
     min_height_fraction_ = p.real("min_height_fraction");
+    min_height_m_ = p.real("min_height_m");
     max_overreach_ = p.real("max_overreach_m");
     max_rail_angle_ = p.real("max_rail_angle_deg") * M_PI / 180.0;
     single_rails_ = p.boolean("single_rails");
@@ -162,12 +166,38 @@ class LadderAxis : public Node {
     const PointCloud* planar = context.has_input("planar") ? &context.input<PointCloud>("planar") : nullptr;
     const LadderSize size = ladder_size(model.cloud);
 
+    // A ladder seen close up shows only part of its height.
+    const double min_height = std::min(min_height_fraction_ * size.height, min_height_m_);
     std::vector<Upright> uprights;
+    std::vector<std::unique_ptr<PointCloud>> split_sources;  // outlive the uprights that point into them
     for (const PointCloud* source : {&cloud, planar}) {
       if (!source) continue;
       for (auto& c : euclidean_clusters(*source, tolerance_.m, min_points_, tolerance_.per_m))
-        if (auto u = upright_cluster(*source, std::move(c), max_lean_); u && u->height() >= min_height_fraction_ * size.height)
+        if (auto u = upright_cluster(*source, std::move(c), max_lean_); u && u->height() >= min_height)
           uprights.push_back(std::move(*u));
+    }
+
+    // A ladder bolted to a wall keeps its brackets (and the wall's stray
+    // returns) in its cluster, which is then too wide or too thick to be a
+    // ladder; its rails and rungs still lie in one plane of their own.
+    // Each such cluster is split along its dominant plane, once.
+    const std::size_t whole_clusters = uprights.size();
+    for (std::size_t i = 0; i < whole_clusters; ++i) {
+      const Upright& u = uprights[i];
+      const bool too_wide = u.width() > (1 + width_tolerance_) * size.width;
+      if (!(too_wide || robust_thickness(u.cloud->points, u.indices, u.shape) > 2 * size.depth + 0.05)) continue;
+      if (u.indices.size() < static_cast<std::size_t>(2 * min_points_)) continue;
+      std::vector<Eigen::Vector3f> points;
+      for (int k : u.indices) points.push_back(u.cloud->points[k]);
+      const auto plane = PlaneRansac(points).fit(0.03f, 200, 7 + i);
+      if (!plane || std::abs((*plane)[2]) > std::sin(max_lean_)) continue;  // a ladder's face is upright
+      PointCloud inliers;
+      for (const auto& p : points)
+        if (std::abs(plane->head<3>().dot(p) + (*plane)[3]) < 0.03f) inliers.points.push_back(p);
+      split_sources.push_back(std::make_unique<PointCloud>(std::move(inliers)));
+      for (auto& c : euclidean_clusters(*split_sources.back(), tolerance_.m, min_points_, tolerance_.per_m))
+        if (auto v = upright_cluster(*split_sources.back(), std::move(c), max_lean_); v && v->height() >= min_height)
+          uprights.push_back(std::move(*v));
     }
 
     // Every candidate point, for confirming a posed model.
@@ -290,7 +320,7 @@ class LadderAxis : public Node {
 
  private:
   ClusterTolerance tolerance_;
-  double max_lean_ = 0.5, width_tolerance_ = 0.35, min_height_fraction_ = 0.3;
+  double max_lean_ = 0.5, width_tolerance_ = 0.35, min_height_fraction_ = 0.3, min_height_m_ = 1.0;
   double max_overreach_ = 0.6, max_rail_angle_ = 0.17;
   int min_points_ = 40;
   bool single_rails_ = false;

@@ -89,6 +89,10 @@ class ModelCoverage : public Node {
            "is confirmed within 0.8 x range x this angle when that is larger")
         .range(0, 10).with_unit("deg");
     c.real("min_coverage", 0.5, "share of visible model points that must be confirmed").range(0, 1);
+    c.real("min_coverage_without_holes", 0.75,
+           "the share needed when the holes cannot be judged (near edge on): without them a post or a plank "
+           "confirms as much of the model as a ladder").range(0, 1);
+    c.real("max_hidden_share", 0.5, "more of the model hidden behind nearer returns than this is too little to tell").range(0, 1);
     c.integer("min_visible", 150, "fewer visible model points is too little to judge").range(1, 1e9);
     c.real("hole_grid_m", 0.03, "spacing of the samples of the model's holes").range(0.001, 1).with_unit("m");
     c.real("max_hole_occupancy", 0.25, "share of hole samples the scene may fill (a wall fills them all)").range(0, 1);
@@ -109,6 +113,8 @@ class ModelCoverage : public Node {
     inlier_ = p.real("inlier_m");
     angular_step_ = p.real("angular_step_deg") * M_PI / 180.0;
     min_coverage_ = p.real("min_coverage");
+    min_coverage_without_holes_ = p.real("min_coverage_without_holes");
+    max_hidden_share_ = p.real("max_hidden_share");
     min_visible_ = static_cast<std::size_t>(p.integer("min_visible"));
     max_range_ = p.real("max_range_m");
     hole_grid_ = p.real("hole_grid_m");
@@ -160,20 +166,23 @@ class ModelCoverage : public Node {
     const Judgement j = judge(model, pose, nearest, sight, holes, ends);
     if (j.expected < min_visible_)
       return finish(false, 0.0, "only " + std::to_string(j.expected) + " model points would be visible at this pose" + sight_text(j));
+    const bool judge_holes = j.holes >= min_hole_samples_;
+    if (j.hidden > max_hidden_share_ * static_cast<double>(j.facing))
+      return finish(false, 0.0, "too little of the model in sight to tell" + sight_text(j));
     const double coverage = j.coverage();
     const double occupancy = j.occupancy(min_hole_samples_);
-    const bool judge_holes = j.holes >= min_hole_samples_;
+    const double needed = judge_holes ? min_coverage_ : std::max(min_coverage_, min_coverage_without_holes_);
     char coverage_text[200], holes_text[200];
     std::snprintf(coverage_text, sizeof(coverage_text),
                   "%.0f%% of %zu visible model points confirmed within %.0f mm or more with range (need %.0f%%)%s; ",
-                  100 * coverage, j.expected, 1000 * inlier_, 100 * min_coverage_, sight_text(j).c_str());
+                  100 * coverage, j.expected, 1000 * inlier_, 100 * needed, sight_text(j).c_str());
     if (judge_holes)
       std::snprintf(holes_text, sizeof(holes_text), "%.0f%% of %zu hole samples filled (allow %.0f%%; %zu hidden by the model)",
                     100 * occupancy, j.holes, 100 * max_hole_occupancy_, j.holes_self_hidden);
     else
       std::snprintf(holes_text, sizeof(holes_text), "holes not judged: %zu in view, %zu hidden by the model (seen near edge on)",
                     j.holes, j.holes_self_hidden);
-    bool found = coverage >= min_coverage_ && occupancy <= max_hole_occupancy_;
+    bool found = coverage >= needed && occupancy <= max_hole_occupancy_;
     std::string reason = std::string(coverage_text) + holes_text;
     const double score = found ? coverage : std::min(coverage, 1.0 - occupancy);
 
@@ -324,6 +333,7 @@ class ModelCoverage : public Node {
     return samples;
   }
 
+  double min_coverage_without_holes_ = 0.75, max_hidden_share_ = 0.5;
   double inlier_ = 0.03, angular_step_ = 0.6 * M_PI / 180, min_coverage_ = 0.5, max_range_ = 30, hole_grid_ = 0.03,
          max_hole_occupancy_ = 0.25, margin_ = 0.25, shift_margin_ = 0.05;
   std::size_t min_visible_ = 150, min_hole_samples_ = 60, min_end_samples_ = 5;
