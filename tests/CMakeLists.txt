@@ -18,6 +18,7 @@ add_executable(ladderflow_tests
   unit/test_io.cpp
   unit/test_cloud_files.cpp
   unit/test_pcd_files.cpp
+  unit/test_reader_regressions.cpp
   # PCL-free, checked against what PCL reads (through io.read_cloud).
   ${PROJECT_SOURCE_DIR}/plugins/io/ply_file.cpp
   unit/test_geometry_plugins.cpp

@@ -204,6 +204,14 @@ Columns read_ply(const std::string& path) {
 
 }  // namespace
 
+std::vector<Eigen::Vector3f> blob_points(const std::string& path, const pcl::PCLPointCloud2& blob) {
+  const Columns columns = blob_columns(path, blob);
+  std::vector<Eigen::Vector3f> points;
+  points.reserve(columns.x.size());
+  for (std::size_t i = 0; i < columns.x.size(); ++i) points.emplace_back(columns.x[i], columns.y[i], columns.z[i]);
+  return points;
+}
+
 PointCloud read_cloud_file(const std::string& path, std::size_t& dropped) {
   // PCL prints its own messages; ours name the file and say what is wrong.
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);

@@ -3,8 +3,13 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "ladderflow/types.hpp"
+
+namespace pcl {
+struct PCLPointCloud2;
+}
 
 namespace ladderflow {
 
@@ -16,6 +21,14 @@ std::string lower_extension(const std::string& path);
 // kept when the file has normal_x/y/z. Throws std::runtime_error naming the
 // file when it is missing, unreadable or malformed.
 PointCloud read_cloud_file(const std::string& path, std::size_t& dropped);
+
+// The x y z of every point PCL read into `blob` (a mesh's vertices too), in
+// file order, each converted from whatever type the file stores it in:
+// pcl::fromPCLPointCloud2 leaves a float field at 0 when the file's is a
+// double or an integer. Non-finite points are kept (faces index them).
+// Throws std::runtime_error naming `path` for a missing coordinate or a
+// blob smaller than its own layout.
+std::vector<Eigen::Vector3f> blob_points(const std::string& path, const pcl::PCLPointCloud2& blob);
 
 // Writes PCD (`binary`, `binary_compressed`, `ascii`) or PLY (by the
 // extension .ply) atomically: a temporary file beside it, then rename, so a

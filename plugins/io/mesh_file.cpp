@@ -1,19 +1,21 @@
 #include "mesh_file.hpp"
 
 #include <pcl/PolygonMesh.h>
-#include <pcl/conversions.h>
 #include <pcl/features/normal_3d.h>
 #include <pcl/search/kdtree.h>
-#include <pcl/io/obj_io.h>
 #include <pcl/io/ply_io.h>
 #include <pcl/io/vtk_lib_io.h>
 
 #include <algorithm>
+#include <cstring>
+#include <fstream>
 #include <filesystem>
 #include <random>
 #include <stdexcept>
 
 #include "cloud_file.hpp"
+#include "obj_file.hpp"
+#include "ply_file.hpp"
 
 namespace fs = std::filesystem;
 
@@ -21,23 +23,24 @@ namespace ladderflow {
 
 namespace {
 
-PointCloud sample_mesh(const pcl::PolygonMesh& mesh, std::size_t count, std::uint64_t seed, const std::string& path) {
-  pcl::PointCloud<pcl::PointXYZ> vertices;
-  pcl::fromPCLPointCloud2(mesh.cloud, vertices);
+using Faces = std::vector<std::vector<std::int64_t>>;
+
+PointCloud sample_mesh(const std::vector<Eigen::Vector3f>& vertices, const Faces& faces, std::size_t count,
+                       std::uint64_t seed, const std::string& path) {
   struct Triangle {
     Eigen::Vector3f a, b, c;
   };
   std::vector<Triangle> triangles;
   std::vector<double> cumulative;
   double total = 0;
-  for (const auto& polygon : mesh.polygons) {
+  for (const auto& polygon : faces) {
     // Fan-triangulate polygons with more than three vertices.
-    for (std::size_t k = 2; k < polygon.vertices.size(); ++k) {
-      const auto i0 = polygon.vertices[0], i1 = polygon.vertices[k - 1], i2 = polygon.vertices[k];
+    for (std::size_t k = 2; k < polygon.size(); ++k) {
+      const auto i0 = polygon[0], i1 = polygon[k - 1], i2 = polygon[k];
       const auto missing = [&](auto i) { return i < 0 || static_cast<std::size_t>(i) >= vertices.size(); };
       if (missing(i0) || missing(i1) || missing(i2))
         throw std::runtime_error(path + ": a face refers to a vertex the file does not have");
-      Triangle t{vertices[i0].getVector3fMap(), vertices[i1].getVector3fMap(), vertices[i2].getVector3fMap()};
+      Triangle t{vertices[i0], vertices[i1], vertices[i2]};
       const double area = 0.5 * (t.b - t.a).cross(t.c - t.a).norm();
       if (!(area > 0) || !std::isfinite(area)) continue;
       total += area;
@@ -87,6 +90,37 @@ void estimate_outward_normals(PointCloud& cloud) {
   }
 }
 
+// A binary STL's header declares its triangle count, which VTK's reader
+// allocates for before reading a byte of them (gigabytes from a 100-byte
+// file): the count must fit the file. A file VTK reads as ASCII ("solid"
+// and text) grows as it is read and needs no check.
+void check_stl_size(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char head[256] = {};
+  in.read(head, sizeof head);
+  const std::size_t got = static_cast<std::size_t>(in.gcount());
+  bool text = got >= 5 && std::string(head, 5) == "solid";
+  for (std::size_t i = 0; i < got && text; ++i) text = static_cast<unsigned char>(head[i]) < 128 && head[i] != 0;
+  if (text) return;
+  const std::uintmax_t size = fs::file_size(path);
+  if (size < 84) throw std::runtime_error(path + ": malformed STL file (" + std::to_string(size) + " bytes, less than a binary STL's header)");
+  std::uint32_t triangles = 0;
+  std::memcpy(&triangles, head + 80, 4);  // little-endian, as the format and this machine are
+  if (84 + 50 * std::uintmax_t(triangles) > size)
+    throw std::runtime_error(path + ": the file is truncated: its header declares " + std::to_string(triangles) +
+                             " triangles (" + std::to_string(84 + 50 * std::uintmax_t(triangles)) + " bytes) but it has " +
+                             std::to_string(size) + " bytes");
+}
+
+// Vertices converted from whatever type the file stores (a PLY from CAD
+// tools may hold doubles, which pcl::fromPCLPointCloud2 would leave at 0).
+PointCloud sample_pcl_mesh(const pcl::PolygonMesh& mesh, std::size_t count, std::uint64_t seed, const std::string& path) {
+  Faces faces;
+  faces.reserve(mesh.polygons.size());
+  for (const auto& polygon : mesh.polygons) faces.emplace_back(polygon.vertices.begin(), polygon.vertices.end());
+  return sample_mesh(blob_points(path, mesh.cloud), faces, count, seed, path);
+}
+
 }  // namespace
 
 PointCloud read_model_points(const std::string& path, std::size_t sample_count, std::uint64_t seed, std::string& how) {
@@ -96,19 +130,23 @@ PointCloud read_model_points(const std::string& path, std::size_t sample_count, 
   const std::string ext = lower_extension(path);
   pcl::PolygonMesh mesh;
   if (ext == ".stl") {
+    check_stl_size(path);
     if (pcl::io::loadPolygonFileSTL(path, mesh) == 0 || mesh.polygons.empty())
       throw std::runtime_error(path + ": malformed or empty STL file");
   } else if (ext == ".obj") {
-    if (pcl::io::loadOBJFile(path, mesh) < 0 || mesh.polygons.empty())
-      throw std::runtime_error(path + ": malformed OBJ file, or one without faces");
+    const ObjMesh obj = read_obj_file(path);
+    if (obj.faces.empty()) throw std::runtime_error(path + ": malformed OBJ file, or one without faces");
+    how = "sampled " + std::to_string(sample_count) + " points from " + std::to_string(obj.faces.size()) + " faces";
+    return sample_mesh(obj.vertices, obj.faces, sample_count, seed, path);
   } else if (ext == ".ply") {
+    read_ply_header(path);  // PCL allocates whatever count a header declares
     if (pcl::io::loadPLYFile(path, mesh) < 0) throw std::runtime_error(path + ": malformed or unreadable PLY file");
   } else if (ext != ".pcd") {
     throw std::runtime_error(path + ": unsupported model format '" + ext + "' (expected .stl, .ply, .obj or .pcd)");
   }
   if (!mesh.polygons.empty()) {
     how = "sampled " + std::to_string(sample_count) + " points from " + std::to_string(mesh.polygons.size()) + " faces";
-    return sample_mesh(mesh, sample_count, seed, path);
+    return sample_pcl_mesh(mesh, sample_count, seed, path);
   }
   std::size_t dropped = 0;
   PointCloud cloud = read_cloud_file(path, dropped);

@@ -2,6 +2,7 @@
 
 #include "ascii_number.hpp"
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -38,6 +39,26 @@ std::string ascii_body_problem(std::istream& in, int line_number, std::size_t po
   if (rows < points)
     return "the file is truncated: it ends after " + std::to_string(rows) + " of the " + std::to_string(points) +
            " points its header declares";
+  return "";
+}
+
+// PCL 1.13 allocates the unpacked size a binary_compressed body declares,
+// and reads its fields at the offsets the header gives whether or not the
+// unpacked data is that big: both must agree with the header.
+std::string compressed_body_problem(std::istream& in, std::size_t body_bytes, std::size_t points, std::size_t data_bytes) {
+  std::uint32_t sizes[2] = {0, 0};  // packed, unpacked; in the machine's order, as PCL reads them
+  if (body_bytes < sizeof sizes || !in.read(reinterpret_cast<char*>(sizes), sizeof sizes))
+    return "the file is truncated: no compressed body after the header";
+  if (sizes[0] > body_bytes - sizeof sizes)
+    return "the file is truncated: its compressed body declares " + std::to_string(sizes[0]) + " bytes but " +
+           std::to_string(body_bytes - sizeof sizes) + " follow it";
+  if (sizes[1] != data_bytes)
+    return "the compressed body unpacks to " + std::to_string(sizes[1]) + " bytes, not the " + std::to_string(data_bytes) +
+           " that the header's " + std::to_string(points) + " points take";
+  // LZF turns at most 3 bytes into 264: anything more is no LZF body.
+  if (sizes[1] / 88 > sizes[0] + 1)
+    return "the compressed body claims to unpack " + std::to_string(sizes[0]) + " bytes into " + std::to_string(sizes[1]) +
+           ", more than LZF can";
   return "";
 }
 
@@ -88,6 +109,7 @@ std::string pcd_header_problem(const std::string& path) {
       const std::size_t size = std::stoul(fields["SIZE"][i]);
       const std::size_t count = fields.count("COUNT") ? std::stoul(fields["COUNT"][i]) : 1;
       if (size != 1 && size != 2 && size != 4 && size != 8) return "the PCD header has a field SIZE of " + fields["SIZE"][i];
+      if (count > 100000) return "the PCD header has a field COUNT of " + fields["COUNT"][i].substr(0, 40);
       point_bytes += size * count;
       for (std::size_t k = 0; k < count && value_names.size() < 100000; ++k) value_names.push_back(fields["FIELDS"][i]);
     }
@@ -95,13 +117,15 @@ std::string pcd_header_problem(const std::string& path) {
   } catch (const std::exception&) {
     return "the PCD header has a SIZE, COUNT or POINTS that is not a number";
   }
-  if (data == "binary") {
-    const auto file_bytes = std::filesystem::file_size(path);
-    if (file_bytes < header_bytes + points * point_bytes)
-      return "the file is truncated: its header declares " + std::to_string(points) + " points (" +
-             std::to_string(points * point_bytes) + " bytes) but " + std::to_string(file_bytes - header_bytes) +
-             " bytes follow it";
-  }
+  std::size_t data_bytes = 0;
+  if (__builtin_mul_overflow(points, point_bytes, &data_bytes))
+    return "the PCD header declares " + fields["POINTS"][0] + " points, more than any file holds";
+  const auto file_bytes = std::filesystem::file_size(path);
+  const std::size_t body_bytes = file_bytes > header_bytes ? file_bytes - header_bytes : 0;
+  if (data == "binary" && body_bytes < data_bytes)
+    return "the file is truncated: its header declares " + std::to_string(points) + " points (" +
+           std::to_string(data_bytes) + " bytes) but " + std::to_string(body_bytes) + " bytes follow it";
+  if (data == "binary_compressed") return compressed_body_problem(in, body_bytes, points, data_bytes);
   if (data == "ascii") return ascii_body_problem(in, line_number, points, value_names);
   return "";
 }

@@ -135,6 +135,10 @@ PlyHeader read_ply_header(const std::string& path) {
         fail(path, at + "property '" + clip(property.name) + "' of element '" + header.elements.back().name +
                        "' has a type PLY does not know: '" + clip(type) + "'");
       if (property.name.empty()) fail(path, at + "a property without a name");
+      // Two columns of one name would be read as one, of twice the length.
+      if (header.elements.back().property(property.name))
+        fail(path, at + "property '" + clip(property.name) + "' is declared twice in element '" +
+                       clip(header.elements.back().name) + "'");
       header.elements.back().properties.push_back(property);
     } else if (key == "end_header") {
       end_seen = true;

@@ -1,0 +1,149 @@
+// Files found by the fuzz targets (fuzz/) to crash or exhaust the readers
+// of io.read_cloud and io.read_model, each reduced to what triggers it, and
+// a PLY model with double coordinates. Each must be an error that names
+// the file and says what is wrong.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+
+#include "../support/test_support.hpp"
+#include "ladderflow/single_node.hpp"
+
+using namespace ladderflow;
+
+namespace {
+
+class ReaderRegression : public ::testing::Test {
+ protected:
+  std::string dir_ = test::temporary_dir(std::string("reader_regressions_") +
+                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
+
+  std::string write(const std::string& name, const std::string& bytes) {
+    std::ofstream(dir_ + "/" + name, std::ios::binary) << bytes;
+    return dir_ + "/" + name;
+  }
+
+  // The message of the error reading `path` as `type` ("io.read_cloud" or
+  // "io.read_model"), or "read" when it was read.
+  static std::string error_of(const std::string& type, const std::string& path) {
+    Params params;
+    params.set("path", path);
+    try {
+      run_single_node(test::registry(), type, params, {});
+    } catch (const std::exception& e) {
+      return e.what();
+    }
+    return "read";
+  }
+};
+
+std::string u32(std::uint32_t value) { return std::string(reinterpret_cast<const char*>(&value), 4); }
+
+std::string pcd_header(const std::string& count, int points, const std::string& data) {
+  return "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT " + count + "\nWIDTH " + std::to_string(points) +
+         "\nHEIGHT 1\nPOINTS " + std::to_string(points) + "\nDATA " + data + "\n";
+}
+
+}  // namespace
+
+// PCL read the fields at the header's offsets past the end of the unpacked
+// data (heap-buffer-overflow in PCDReader::readBodyBinary).
+TEST_F(ReaderRegression, CompressedPcdWhoseBodyIsSmallerThanItsHeaderSays) {
+  std::string raw(4 * 12, '\0');  // 4 points of x y z
+  std::string packed;
+  for (std::size_t at = 0; at < raw.size(); at += 32) packed += char(std::min<std::size_t>(32, raw.size() - at) - 1) + raw.substr(at, 32);
+  const auto path = write("count2.pcd", pcd_header("1 2 1", 4, "binary_compressed") + u32(packed.size()) + u32(raw.size()) + packed);
+  EXPECT_EQ(error_of("io.read_cloud", path), path + ": malformed pcd file: the compressed body unpacks to 48 bytes, not the 64 "
+                                                    "that the header's 4 points take");
+}
+
+// PCL allocated the unpacked size a 100-byte file declares (out of memory).
+TEST_F(ReaderRegression, CompressedPcdClaimingMoreThanLzfCanUnpack) {
+  const auto path = write("claims.pcd", pcd_header("1 1 1", 1000000, "binary_compressed") + u32(8) + u32(12000000) + std::string(8, '\0'));
+  EXPECT_EQ(error_of("io.read_cloud", path),
+            path + ": malformed pcd file: the compressed body claims to unpack 8 bytes into 12000000, more than LZF can");
+  const auto lying = write("lying.pcd", pcd_header("1 1 1", 4, "binary_compressed") + u32(99) + u32(48) + std::string(8, '\0'));
+  EXPECT_EQ(error_of("io.read_cloud", lying),
+            lying + ": malformed pcd file: the file is truncated: its compressed body declares 99 bytes but 8 follow it");
+}
+
+// Two 'x' columns were read as one of twice the length, and the points
+// were then read past the end of 'y' (heap-buffer-overflow).
+TEST_F(ReaderRegression, PlyPropertyDeclaredTwice) {
+  std::string body;
+  for (int i = 0; i < 3 * 4; ++i) body += std::string(4, '\0');
+  const auto path = write("twice.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+                                       "property float y\nproperty float x\nproperty float z\nend_header\n" + body);
+  EXPECT_EQ(error_of("io.read_cloud", path), path + ": malformed ply file: line 6: property 'x' is declared twice in element 'vertex'");
+}
+
+// VTK's reader allocated 69 million triangles for a 284-byte file.
+TEST_F(ReaderRegression, BinaryStlDeclaringMoreTrianglesThanItHolds) {
+  const auto path = write("huge.stl", std::string(80, ' ') + u32(0x04202020) + std::string(200, '\0'));
+  EXPECT_EQ(error_of("io.read_model", path), path + ": the file is truncated: its header declares 69214240 triangles "
+                                                    "(3460712084 bytes) but it has 284 bytes");
+  const auto tiny = write("tiny.stl", "\x01\x02");
+  EXPECT_EQ(error_of("io.read_model", tiny), tiny + ": malformed STL file (2 bytes, less than a binary STL's header)");
+}
+
+// PCL's OBJ reader read past a short 'v' line (SEGV in boost's number
+// parser) and threw std::length_error on a face of one vertex.
+TEST_F(ReaderRegression, ObjShortVertexAndFaceLines) {
+  const auto short_vertex = write("short_v.obj", "v 0 0 0\nv 1 0\nv 0 1 0\nf 1 2 3\n");
+  EXPECT_EQ(error_of("io.read_model", short_vertex), short_vertex + ": line 2: a vertex needs three numbers, x y z");
+  const auto word = write("word.obj", "v 0 zero 0\n");
+  EXPECT_EQ(error_of("io.read_model", word), word + ": line 1: a vertex needs three numbers, x y z ('zero' is none)");
+  const auto short_face = write("short_f.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nw 0 0 0\nf 1\n ");
+  EXPECT_EQ(error_of("io.read_model", short_face), short_face + ": malformed OBJ file, or one without faces");
+  const auto missing = write("missing.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n");
+  EXPECT_EQ(error_of("io.read_model", missing), missing + ": a face refers to vertex 7 of 3");
+  const auto zero = write("zero.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n");
+  EXPECT_EQ(error_of("io.read_model", zero), zero + ": line 4: a face refers to vertex 0, which the file does not have");
+}
+
+TEST_F(ReaderRegression, ObjFacesWithTextureAndNormalIndicesAndNegativeIndices) {
+  const auto path = write("square.obj", "o square\nv 0 0 0\nv 2 0 0\nv 2 0 2\nv 0 0 2\nvn 0 -1 0\nvt 0 0\n"
+                                        "f 1/1/1 2/1/1 3/1/1\nf -4//1 -2//1 -1//1\n");
+  Params params;
+  params.set("path", path);
+  params.set("points", std::int64_t{500});
+  const Model model = run_single_node(test::registry(), "io.read_model", params, {}).at("model").get<Model>();
+  ASSERT_EQ(model.cloud.size(), 500u);
+  float top = 0, right = 0;
+  for (const auto& p : model.cloud.points) top = std::max(top, p.z()), right = std::max(right, p.x());
+  EXPECT_NEAR(top, 2.0f, 0.1f);  // both triangles sampled: the whole 2 m square
+  EXPECT_NEAR(right, 2.0f, 0.1f);
+}
+
+// pcl::fromPCLPointCloud2 left double vertices at 0: every face had no
+// area and the model was refused (or, mixed with float fields, flattened).
+TEST_F(ReaderRegression, PlyModelWithDoubleCoordinates) {
+  const double vertices[4][3] = {{0, 0, 0}, {1.5, 0, 0}, {0, 0.5, 0}, {0, 0, 3}};
+  const int faces[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  const std::string header = "element vertex 4\nproperty double x\nproperty double y\nproperty double z\n"
+                             "element face 4\nproperty list uchar int vertex_indices\nend_header\n";
+  std::string ascii = "ply\nformat ascii 1.0\n" + header, binary = "ply\nformat binary_little_endian 1.0\n" + header;
+  for (const auto& v : vertices) {
+    ascii += std::to_string(v[0]) + " " + std::to_string(v[1]) + " " + std::to_string(v[2]) + "\n";
+    binary += std::string(reinterpret_cast<const char*>(v), sizeof v);
+  }
+  for (const auto& f : faces) {
+    ascii += "3 " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " + std::to_string(f[2]) + "\n";
+    binary += std::string(1, '\3') + std::string(reinterpret_cast<const char*>(f), sizeof f);
+  }
+  for (const auto& [name, bytes] : {std::pair{"ascii.ply", ascii}, std::pair{"binary.ply", binary}}) {
+    Params params;
+    params.set("path", write(name, bytes));
+    params.set("points", std::int64_t{2000});
+    const Model model = run_single_node(test::registry(), "io.read_model", params, {}).at("model").get<Model>();
+    ASSERT_EQ(model.cloud.size(), 2000u) << name;
+    // Sampled over the whole tetrahedron: out to its corners, never past.
+    Eigen::Vector3f lowest = model.cloud.points[0], highest = lowest;
+    for (const auto& p : model.cloud.points) highest = highest.cwiseMax(p), lowest = lowest.cwiseMin(p);
+    EXPECT_GT(lowest.minCoeff(), -1e-4f) << name;
+    EXPECT_TRUE((highest.array() <= Eigen::Array3f(1.5f, 0.5f, 3.0f) + 1e-4f).all()) << name << highest.transpose();
+    EXPECT_TRUE((highest.array() > Eigen::Array3f(1.2f, 0.4f, 2.4f)).all()) << name << highest.transpose();
+  }
+}
