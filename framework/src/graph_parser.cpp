@@ -11,6 +11,14 @@
 namespace ladderflow {
 namespace {
 
+// yaml-cpp keeps an alias as one shared node, but walking it visits the
+// shared node once per alias: nine aliases of nine aliases of ... (a
+// "billion laughs") is a small file whose walk never ends. Graph values are
+// shallow and small, so both depth and the number of values walked are
+// capped, far above any real graph.
+constexpr int kMaxValueDepth = 64;
+constexpr std::size_t kMaxValues = 100000;
+
 class Parser {
  public:
   explicit Parser(std::string file) : file_(std::move(file)) {}
@@ -30,7 +38,8 @@ class Parser {
       throw GraphError(diagnostics_);
     }
     for (const auto& entry : root) {
-      const std::string key = entry.first.as<std::string>();
+      const std::string key = this->key(entry.first);
+      if (!entry.first.IsScalar()) continue;
       const YAML::Node& value = entry.second;
       if (key == "graph") graph.name = scalar(value, "graph");
       else if (key == "doc") graph.doc = scalar(value, "doc");
@@ -69,7 +78,23 @@ class Parser {
     return node.Scalar();
   }
 
-  RawValue raw(const YAML::Node& node) const {
+  // A value's text, its keys included: a key that is itself a list or a map
+  // is no name, and as<std::string>() would throw yaml-cpp's own error.
+  std::string key(const YAML::Node& node, std::string node_id = "") {
+    if (node.IsScalar()) return node.Scalar();
+    fail(node, "a key must be a single name, not a list or a map", std::move(node_id));
+    return {};
+  }
+
+  // Throws at once (no further walking) when a value is too deep or too big.
+  RawValue raw(const YAML::Node& node, int depth = 0) {
+    if (depth > kMaxValueDepth || ++values_walked_ > kMaxValues) {
+      fail(node, depth > kMaxValueDepth
+                     ? "values nested more than " + std::to_string(kMaxValueDepth) + " levels deep"
+                     : "more than " + std::to_string(kMaxValues) +
+                           " values in the graph (aliases that repeat aliases: a YAML alias bomb?)");
+      throw GraphError(diagnostics_);
+    }
     RawValue value;
     value.where = at(node);
     if (node.IsScalar()) {
@@ -77,10 +102,10 @@ class Parser {
       value.scalar = node.Scalar();
     } else if (node.IsSequence()) {
       value.kind = RawValue::Kind::Sequence;
-      for (const auto& item : node) value.items.push_back(raw(item));
+      for (const auto& item : node) value.items.push_back(raw(item, depth + 1));
     } else if (node.IsMap()) {
       value.kind = RawValue::Kind::Map;
-      for (const auto& entry : node) value.fields.emplace_back(entry.first.as<std::string>(), raw(entry.second));
+      for (const auto& entry : node) value.fields.emplace_back(key(entry.first), raw(entry.second, depth + 1));
     }
     return value;
   }
@@ -102,12 +127,14 @@ class Parser {
     if (!node.IsMap()) return fail(node, "'params' must be a map of name: default");
     for (const auto& entry : node) {
       GraphParamDef param;
-      param.name = entry.first.as<std::string>();
+      param.name = key(entry.first);
+      if (!entry.first.IsScalar()) continue;
       param.where = at(entry.first);
       const YAML::Node& value = entry.second;
       if (value.IsMap()) {
         for (const auto& field : value) {
-          const std::string key = field.first.as<std::string>();
+          const std::string key = this->key(field.first);
+          if (!field.first.IsScalar()) continue;
           if (key == "default") param.default_value = raw(field.second);
           else if (key == "doc") param.doc = scalar(field.second, "doc");
           else fail(field.first, "unknown key '" + key + "' in graph parameter '" + param.name + "' (expected default, doc)");
@@ -129,7 +156,8 @@ class Parser {
       NodeDef def;
       def.where = at(item);
       for (const auto& field : item) {
-        const std::string key = field.first.as<std::string>();
+        const std::string key = this->key(field.first, def.id);
+        if (!field.first.IsScalar()) continue;
         if (key == "id") def.id = scalar(field.second, "id");
         else if (key == "type") {
           def.type = scalar(field.second, "type");
@@ -140,7 +168,10 @@ class Parser {
             fail(field.second, "'params' of a node must be a map of name: value", def.id);
             continue;
           }
-          for (const auto& p : field.second) def.params.emplace_back(p.first.as<std::string>(), raw(p.second));
+          for (const auto& p : field.second) {
+            std::string name = this->key(p.first, def.id);
+            if (p.first.IsScalar()) def.params.emplace_back(std::move(name), raw(p.second));
+          }
         } else if (key == "doc") {
           // Free text for readers of the graph.
         } else {
@@ -191,7 +222,8 @@ class Parser {
       } else if (item.IsMap()) {
         bool has_from = false, has_to = false;
         for (const auto& field : item) {
-          const std::string key = field.first.as<std::string>();
+          const std::string key = this->key(field.first);
+          if (!field.first.IsScalar()) continue;
           if (key == "from") {
             edge.from = port_ref(scalar(field.second, "from"), field.second, "source");
             has_from = true;
@@ -229,7 +261,8 @@ class Parser {
     if (!node.IsMap()) return fail(node, "'outputs' must be a map of name: node.port");
     for (const auto& entry : node) {
       GraphOutputDef output;
-      output.name = entry.first.as<std::string>();
+      output.name = key(entry.first);
+      if (!entry.first.IsScalar()) continue;
       output.source = port_ref(scalar(entry.second, "outputs." + output.name), entry.second, "output");
       graph.outputs.push_back(std::move(output));
     }
@@ -237,6 +270,7 @@ class Parser {
 
   std::string file_;
   std::vector<Diagnostic> diagnostics_;
+  std::size_t values_walked_ = 0;
 };
 
 }  // namespace

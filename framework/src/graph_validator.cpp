@@ -106,15 +106,14 @@ class Validator {
       if (override_it != overrides_.end()) {
         result_.params[param.name] = override_it->second;
       } else if (param.default_value && param.default_value->kind == RawValue::Kind::Scalar) {
-        std::string value = param.default_value->scalar;
-        for (std::size_t at; (at = value.find("${graph_dir}")) != std::string::npos;) value.replace(at, 12, graph_dir);
-        result_.params[param.name] = value;
+        result_.params[param.name] = param.default_value->scalar;  // ${...} expanded below
       } else if (param.default_value && param.default_value->kind != RawValue::Kind::Null) {
         fail(param.where, "graph parameter '" + param.name + "' must have a single value as its default");
       } else {
         missing_params_.insert(param.name);
       }
     }
+    expand_defaults();
     std::vector<std::string> names(declared.begin(), declared.end());
     for (const auto& entry : overrides_) {
       if (!declared.count(entry.first))
@@ -123,9 +122,54 @@ class Validator {
     }
   }
 
+  // A default may name ${graph_dir} and other graph parameters: each is
+  // expanded here, once, so that an undefined name is a validation error at
+  // the default, not a path with "${...}" in it failing in the middle of a
+  // run. Values given with --param are taken as they are.
+  void expand_defaults() {
+    std::map<std::string, const GraphParamDef*> defaults;
+    for (const auto& param : graph_.params)
+      if (!overrides_.count(param.name) && result_.params.count(param.name) && param.default_value)
+        defaults.emplace(param.name, &param);
+    std::set<std::string> done, expanding;
+    std::function<void(const GraphParamDef&)> expand = [&](const GraphParamDef& param) {
+      if (done.count(param.name)) return;
+      expanding.insert(param.name);
+      const SourceLocation& where = param.default_value->where;
+      const std::string text = result_.params.at(param.name);
+      // Every default it names is final before it is put in.
+      bool cyclic = false;
+      for (std::size_t open = text.find("${"); open != std::string::npos; open = text.find("${", open + 2)) {
+        const std::size_t close = text.find('}', open);
+        if (close == std::string::npos) break;  // substitute() reports it
+        const std::string name = text.substr(open + 2, close - open - 2);
+        auto it = defaults.find(name);
+        if (it == defaults.end() || done.count(name)) continue;
+        if (!expanding.count(name)) {
+          expand(*it->second);
+        } else if (!cyclic) {
+          fail(where, "the default of graph parameter '" + param.name + "' refers to '${" + name +
+                          "}', whose default depends on it (a cycle)");
+          cyclic = true;
+        }
+      }
+      expanding.erase(param.name);
+      done.insert(param.name);
+      result_.params.erase(param.name);
+      std::string expanded;
+      if (!cyclic && substitute(text, where, "", expanded, "in the default of graph parameter '" + param.name + "'"))
+        result_.params[param.name] = expanded;
+      else
+        failed_params_.insert(param.name);  // reported once, here, not again by every node using it
+    };
+    for (const auto& entry : defaults) expand(*entry.second);
+  }
+
   // Replaces every ${name} in `text`; false (with a diagnostic) on an
-  // undefined or unset name.
-  bool substitute(const std::string& text, const SourceLocation& where, const std::string& node, std::string& out) {
+  // undefined or unset name. `context` says where the text came from.
+  bool substitute(const std::string& text, const SourceLocation& where, const std::string& node, std::string& out,
+                  const std::string& context = "") {
+    const std::string in_context = context.empty() ? "" : " " + context;
     out.clear();
     std::size_t pos = 0;
     bool ok = true;
@@ -142,13 +186,16 @@ class Validator {
       auto it = result_.params.find(name);
       if (it != result_.params.end()) {
         out += it->second;
+      } else if (failed_params_.count(name)) {
+        ok = false;  // its default's error is reported already
       } else if (missing_params_.count(name)) {
-        fail(where, "graph parameter '" + name + "' has no default; give it with --param " + name + "=VALUE", node);
+        fail(where, "graph parameter '" + name + "' has no default; give it with --param " + name + "=VALUE" +
+                        (context.empty() ? "" : " (named " + context + ")"), node);
         ok = false;
       } else {
-        std::vector<std::string> names;
+        std::vector<std::string> names = {"graph_dir"};
         for (const auto& p : graph_.params) names.push_back(p.name);
-        fail(where, "undefined graph parameter '${" + name + "}'" + did_you_mean(name, names), node);
+        fail(where, "undefined graph parameter '${" + name + "}'" + in_context + did_you_mean(name, names), node);
         ok = false;
       }
       pos = close + 1;
@@ -513,6 +560,7 @@ class Validator {
   ValidatedGraph result_;
   std::map<std::string, std::size_t> node_index_;
   std::set<std::string> missing_params_;
+  std::set<std::string> failed_params_;  // defaults that could not be expanded
   std::vector<Diagnostic> diagnostics_;
 };
 

@@ -50,6 +50,19 @@ struct CliResult {
 // Runs build/bin/ladderflow with `args` (shell-quoted by the caller).
 CliResult run_cli(const std::string& args);
 
+// The same, from the folder `dir`, with `environment` ("NAME=value ...")
+// set for the run.
+CliResult run_cli_in(const std::string& dir, const std::string& args, const std::string& environment = "");
+
+// The same, killed after `seconds`; `status` is then -1 and `timed_out`
+// true. A run that dies by a signal (a crash) has `signal` set: these are
+// what hostile inputs must never cause.
+struct BoundedCliResult : CliResult {
+  bool timed_out = false;
+  int signal = 0;
+};
+BoundedCliResult run_cli_bounded(const std::string& args, int seconds);
+
 // A fresh empty folder under the build's temporary directory.
 std::string temporary_dir(const std::string& name);
 
