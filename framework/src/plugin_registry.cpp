@@ -5,6 +5,8 @@
 #include <boost/dll/shared_library.hpp>
 #include <cstdlib>
 #include <filesystem>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "ladderflow/errors.hpp"
 #include "ladderflow/plugin.hpp"
@@ -20,7 +22,33 @@ std::shared_ptr<Node> NodeType::instantiate() const {
   return std::shared_ptr<Node>(create(), [keep_loaded](Node* node) { delete node; });
 }
 
-PluginRegistry::PluginRegistry(std::vector<std::string> search_dirs) : search_dirs_(std::move(search_dirs)) {}
+namespace {
+
+// Why a plugin file or folder may not be trusted: code loaded from it runs
+// with our rights, so nobody but its owner and root may be able to change
+// it (the rule the dynamic loader applies to setuid programs). Empty when
+// it is safe.
+std::string untrusted_because(const std::string& path) {
+  struct stat info {};
+  if (::stat(path.c_str(), &info) != 0) return "";  // missing: the loader says so
+  if (info.st_uid != 0 && info.st_uid != ::geteuid())
+    return "it is owned by another user (uid " + std::to_string(info.st_uid) + ")";
+  if (info.st_mode & S_IWOTH) return "anyone may write to it";
+  if (info.st_mode & S_IWGRP) return "its group may write to it";
+  return "";
+}
+
+}  // namespace
+
+// Folders are made absolute once, here: a relative --plugin-path means the
+// folder where the command was given, not wherever the program is later.
+PluginRegistry::PluginRegistry(std::vector<std::string> search_dirs) {
+  for (const auto& dir : search_dirs) {
+    std::error_code ec;
+    const fs::path absolute = fs::absolute(dir, ec);
+    search_dirs_.push_back(ec ? dir : absolute.lexically_normal().string());
+  }
+}
 
 // Node types hold their library; the registry must drop them before the
 // libraries can close, which std::map's destruction does.
@@ -37,7 +65,14 @@ std::vector<std::string> PluginRegistry::default_search_dirs(const std::vector<s
     std::size_t start = 0;
     while (start <= list.size()) {
       const std::size_t end = std::min(list.find(':', start), list.size());
-      if (end > start) dirs.push_back(list.substr(start, end - start));
+      const std::string dir = list.substr(start, end - start);
+      // An empty or relative entry would load whatever plugin lies in the
+      // working directory of each run.
+      if (!dir.empty() && !fs::path(dir).is_absolute())
+        throw UsageError("LADDERFLOW_PLUGIN_PATH: '" + dir +
+                         "' is a relative folder; plugins are never searched relative to the working directory, "
+                         "give its absolute path");
+      if (!dir.empty()) dirs.push_back(dir);
       start = end + 1;
     }
   }
@@ -70,6 +105,13 @@ std::vector<std::string> PluginRegistry::libraries_of_family(const std::string& 
 
 void PluginRegistry::open(const std::string& library_path) {
   if (!opened_.insert(library_path).second) return;
+  const std::string folder = fs::path(library_path).parent_path().string();
+  for (const std::string& path : {folder, library_path}) {
+    const std::string why = untrusted_because(path);
+    if (!why.empty())
+      throw UsageError(path + ": plugin " + (path == folder ? "folder" : "library") + " refused: " + why +
+                       " (a plugin runs as ladderflow; only its owner or root may be able to change it: chmod go-w)");
+  }
   auto library = std::make_shared<boost::dll::shared_library>();
   boost::dll::fs::error_code ec;
   library->load(library_path, boost::dll::load_mode::rtld_lazy | boost::dll::load_mode::rtld_local, ec);

@@ -6,7 +6,9 @@
 // until one provides the type, so a graph loads just the libraries it needs.
 // Search order: the build's (or install's) plugin folder, then each folder
 // of LADDERFLOW_PLUGIN_PATH, then each --plugin-path. The first library that
-// provides a type wins.
+// provides a type wins. Nothing is searched relative to the working
+// directory (a relative LADDERFLOW_PLUGIN_PATH entry is an error), and a
+// library or folder that anyone but its owner and root may change is refused.
 #pragma once
 
 #include <map>
@@ -49,7 +51,8 @@ class LADDERFLOW_API PluginRegistry {
   static std::vector<std::string> default_search_dirs(const std::vector<std::string>& extra_dirs = {});
 
   // nullptr when no library provides the type. Throws UsageError when a
-  // candidate library cannot be loaded or was built for another ABI.
+  // candidate library cannot be loaded, was built for another ABI, or it or
+  // its folder is writable by others than its owner and root.
   const NodeType* find(const std::string& type_name);
 
   // Opens every library in the search folders (for `ladderflow plugins` and
