@@ -21,6 +21,7 @@ add_executable(ladderflow_tests
   unit/test_reader_regressions.cpp
   unit/test_graph_input_limits.cpp
   unit/test_plugin_trust.cpp
+  unit/test_hostile_inputs.cpp
   # PCL-free, checked against what PCL reads (through io.read_cloud).
   ${PROJECT_SOURCE_DIR}/plugins/io/ply_file.cpp
   unit/test_geometry_plugins.cpp
