@@ -1,0 +1,150 @@
+#!/usr/bin/env python3
+"""Seed corpora for the fuzz targets: small, valid files of every format
+the readers take (the bundled scan is far too big to mutate usefully),
+plus the project's own graphs and scenes.
+
+usage: make_seeds.py SOURCE_DIR OUT_DIR   (writes OUT_DIR/<target>/...)"""
+import glob
+import os
+import shutil
+import struct
+import sys
+
+POINTS = [(1.25, -3.5, 0.001), (-0.002, 2.75, 0.007), (100.5, -0.125, 3.0), (0.0, 0.0, 1.0)]
+NORMALS = [(0, 0, 1), (0, 1, 0), (1, 0, 0), (0.6, 0.8, 0)]
+# A tetrahedron: every face has an area.
+VERTICES = [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1)]
+FACES = [(0, 2, 1), (0, 1, 3), (0, 3, 2), (1, 2, 3)]
+
+
+def pcd_header(fields, sizes, types, n, data):
+    return ("# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\n"
+            f"FIELDS {' '.join(fields)}\nSIZE {' '.join(map(str, sizes))}\nTYPE {' '.join(types)}\n"
+            f"COUNT {' '.join('1' for _ in fields)}\nWIDTH {n}\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\n"
+            f"POINTS {n}\nDATA {data}\n").encode()
+
+
+def lzf_literals(raw):
+    # LZF made of literal runs only (control byte n-1 < 32, then n bytes).
+    out = bytearray()
+    for at in range(0, len(raw), 32):
+        chunk = raw[at:at + 32]
+        out.append(len(chunk) - 1)
+        out += chunk
+    return bytes(out)
+
+
+def pcd_files():
+    xyz = ["x", "y", "z"]
+    rows = [p + n for p, n in zip(POINTS, NORMALS)]
+    names = xyz + ["normal_x", "normal_y", "normal_z"]
+    yield "ascii.pcd", pcd_header(xyz, [4] * 3, "FFF", 4, "ascii") + b"".join(
+        ("%r %r %r\n" % p).encode() for p in POINTS)
+    yield "ascii_normals.pcd", pcd_header(names, [4] * 6, "FFFFFF", 4, "ascii") + b"".join(
+        (" ".join(map(repr, r)) + "\n").encode() for r in rows)
+    yield "binary.pcd", pcd_header(xyz, [4] * 3, "FFF", 4, "binary") + b"".join(struct.pack("<3f", *p) for p in POINTS)
+    yield "binary_double.pcd", pcd_header(xyz + ["intensity"], [8, 8, 8, 2], "FFFU", 4, "binary") + b"".join(
+        struct.pack("<3dH", *p, 7) for p in POINTS)
+    raw = b"".join(struct.pack("<%df" % len(POINTS), *[r[k] for r in rows]) for k in range(6))
+    packed = lzf_literals(raw)
+    yield "compressed.pcd", pcd_header(names, [4] * 6, "FFFFFF", 4, "binary_compressed") + struct.pack(
+        "<II", len(packed), len(raw)) + packed
+
+
+def ply_header(fmt, vertex_props, n, faces=0):
+    text = f"ply\nformat {fmt} 1.0\ncomment seed\nelement vertex {n}\n"
+    text += "".join(f"property {t} {name}\n" for t, name in vertex_props)
+    if faces:
+        text += f"element face {faces}\nproperty list uchar int vertex_indices\n"
+    return (text + "end_header\n").encode()
+
+
+def ply_files():
+    floats = [("float", "x"), ("float", "y"), ("float", "z")]
+    doubles = [("double", "x"), ("double", "y"), ("double", "z")]
+    normals = floats + [("float", "nx"), ("float", "ny"), ("float", "nz")]
+    yield "ascii.ply", ply_header("ascii", floats, 4) + b"".join(("%r %r %r\n" % p).encode() for p in POINTS)
+    yield "ascii_mesh.ply", ply_header("ascii", floats, 4, len(FACES)) + b"".join(
+        ("%r %r %r\n" % v).encode() for v in VERTICES) + b"".join(("3 %d %d %d\n" % f).encode() for f in FACES)
+    yield "little.ply", ply_header("binary_little_endian", normals, 4) + b"".join(
+        struct.pack("<6f", *p, *n) for p, n in zip(POINTS, NORMALS))
+    yield "big_double.ply", ply_header("binary_big_endian", doubles, 4) + b"".join(struct.pack(">3d", *p) for p in POINTS)
+    colour = floats + [("uchar", "red"), ("uchar", "green"), ("uchar", "blue")]
+    yield "colour_mesh.ply", ply_header("binary_little_endian", colour, 4, len(FACES)) + b"".join(
+        struct.pack("<3f3B", *v, 1, 2, 3) for v in VERTICES) + b"".join(struct.pack("<B3i", 3, *f) for f in FACES)
+
+
+def normal(face):
+    a, b, c = (VERTICES[i] for i in face)
+    u = [b[k] - a[k] for k in range(3)]
+    v = [c[k] - a[k] for k in range(3)]
+    return (u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0])
+
+
+def stl_files():
+    text = "solid seed\n"
+    for f in FACES:
+        text += "  facet normal %g %g %g\n    outer loop\n" % normal(f)
+        text += "".join("      vertex %g %g %g\n" % VERTICES[i] for i in f)
+        text += "    endloop\n  endfacet\n"
+    yield "ascii.stl", (text + "endsolid seed\n").encode()
+    body = b"".join(struct.pack("<12fH", *normal(f), *[c for i in f for c in VERTICES[i]], 0) for f in FACES)
+    yield "binary.stl", b"seed".ljust(80, b" ") + struct.pack("<I", len(FACES)) + body
+
+
+def obj_files():
+    v = "".join("v %g %g %g\n" % p for p in VERTICES)
+    yield "plain.obj", (v + "".join("f %d %d %d\n" % tuple(i + 1 for i in f) for f in FACES)).encode()
+    vn = "".join("vn %g %g %g\n" % normal(f) for f in FACES)
+    faces = "".join("f %d//%d %d//%d %d//%d\n" % (f[0] + 1, k + 1, f[1] + 1, k + 1, f[2] + 1, k + 1) for k, f in enumerate(FACES))
+    yield "normals.obj", ("# seed\no tetra\n" + v + vn + "g faces\n" + faces).encode()
+    yield "quad.obj", b"v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n"
+
+
+# Graphs built only from the testing plugin's types, which the graph
+# target validates against (the ladder graphs' types are not loaded there).
+TESTING_GRAPHS = {
+    "two_pass.yaml": """graph: two_pass
+passes: 2
+params: {start: 1, scene: {default: "${graph_dir}/a.pcd", doc: a path}}
+nodes:
+  - {id: acc, type: testing.accumulate, params: {start: "${start}", step: 2}}
+edges:
+  - {from: acc.out, to: acc.previous, feedback: true, initial: null}
+outputs: {score: acc.out}
+""",
+    "sink.yaml": """params:
+  n: {default: 100}
+  list: [1, 2, 3]
+nodes:
+  - id: cloud
+    type: testing.synthetic_cloud
+    params: {count: "${n}"}
+  - {id: sink, type: testing.cloud_sink}
+edges:
+  - cloud.out -> sink.in
+""",
+}
+
+
+def main():
+    source, out = sys.argv[1], sys.argv[2]
+    def put(target, name, data):
+        os.makedirs(os.path.join(out, target), exist_ok=True)
+        with open(os.path.join(out, target, name), "wb") as f:
+            f.write(data)
+    for generator, target in ((pcd_files, "fuzz_pcd"), (ply_files, "fuzz_ply"), (stl_files, "fuzz_stl"), (obj_files, "fuzz_obj")):
+        for name, data in generator():
+            put(target, name, data)
+    for name, text in TESTING_GRAPHS.items():
+        put("fuzz_graph", name, text.encode())
+    for path in glob.glob(os.path.join(source, "tests/bad_graphs/*.yaml")) + glob.glob(os.path.join(source, "graphs/*.yaml")):
+        os.makedirs(os.path.join(out, "fuzz_graph"), exist_ok=True)
+        shutil.copy(path, os.path.join(out, "fuzz_graph", os.path.basename(os.path.dirname(path)) + "_" + os.path.basename(path)))
+    for path in glob.glob(os.path.join(source, "scenes/*.yaml")):
+        os.makedirs(os.path.join(out, "fuzz_scene"), exist_ok=True)
+        shutil.copy(path, os.path.join(out, "fuzz_scene", os.path.basename(path)))
+
+
+if __name__ == "__main__":
+    main()
