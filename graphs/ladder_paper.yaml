@@ -9,7 +9,9 @@ params:
   scene: {default: "${graph_dir}/../data/scans/pattern1.pcd", doc: "the scan (PCD or PLY), sensor frame"}
   model: {default: "${graph_dir}/../data/models/ladder.stl", doc: "the ladder model (STL, PLY, OBJ or PCD), model frame"}
   seed: {default: 1, doc: seed of every random stage}
-  c: {default: 1.0, doc: "Eq. (7) coefficient: K = G + c S"}
+  c: {default: 1.0, doc: "Eq. (7) coefficient: K = G + c S, or (G, c S)"}
+  # concat: the reading that reproduces the paper best (docs/results.md, section 1)
+  keypoint_form: {default: concat, doc: "concat: the key-point is the 6-vector (G, c S) (2.2.3 A), ICP moving G alone; sum: K = G + c S (Eq. 7)"}
 
 nodes:
   # --- the scene ---
@@ -50,7 +52,7 @@ nodes:
     params: {radius_m: 0.03, viewpoint_m: [0, 0, 0]}
   - id: scene_keypoints
     type: features.vector_pair_keypoints
-    params: {count: 800, c: "${c}", seed: "${seed}"}
+    params: {count: 800, c: "${c}", keypoint_form: "${keypoint_form}", seed: "${seed}"}
 
   # --- the model ---
   - id: model
@@ -77,14 +79,14 @@ nodes:
     params: {radius_m: 0.03, viewpoint_m: [-10, 0, 1.5]}
   - id: model_keypoints
     type: features.vector_pair_keypoints
-    params: {count: 800, c: "${c}", seed: "${seed}"}
+    params: {count: 800, c: "${c}", keypoint_form: "${keypoint_form}", seed: "${seed}"}
 
   # --- registration (Eq. 8) ---
   # Pass 1 starts from the key-point centroids aligned (the paper gives no
   # initial pose); pass 2 from the rough pose.
   - id: icp
     type: registration.icp
-    params: {max_correspondence_m: 1.0, max_iterations: 100, transformation_epsilon: 1.0e-6}
+    params: {max_correspondence_m: 1.0, max_iterations: 100, transformation_epsilon: 1.0e-6, keypoint_form: "${keypoint_form}"}
   - id: pose
     type: geometry.compose_poses
 

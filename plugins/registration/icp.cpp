@@ -86,8 +86,10 @@ class Icp : public Node {
     if (concat_) {
       const FeatureIcpResult r = feature_icp(source.centroids, source.features, target.centroids, target.features,
                                              initial.cast<double>(), max_distance_, iterations_, epsilon_);
-      if (!r.converged)
-        context.note("fewer than 3 key-point pairs within " + std::to_string(max_distance_) + " m (six dimensions)");
+      context.note(r.converged ? std::to_string(r.iterations) + " iterations, " + std::to_string(r.pairs) + " of " +
+                                     std::to_string(source.size()) + " key-points paired"
+                               : "fewer than 3 key-point pairs within " + std::to_string(max_distance_) +
+                                     " m (six dimensions)");
       context.output("pose", Pose{r.pose});
       context.output("fitness", r.fitness);
       context.output("converged", r.converged);

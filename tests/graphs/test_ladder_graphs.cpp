@@ -50,15 +50,41 @@ Detection detect(const std::string& graph_file, const std::string& scene_file, c
 
 }  // namespace
 
-// The paper's method on its pattern 1. The issue asked for 3 cm; the
-// faithful method measures 5 to 8 cm here, mostly in height (see
-// docs/results.md), so the bound is what it does achieve.
+// The paper's method on its pattern 1, with the graph's default reading of
+// the key-point (the 6-vector (G, c S), c = 1), over five seeds: the mean
+// horizontal error the paper reports (its Table 2: 0.7 cm) measures 1.6 cm
+// over these five (1.6 cm over ten, docs/results.md), the direction error
+// 1.4 deg (2.3 deg), the 3D error, height included, 3.6 cm. One seed in ten
+// is not found: the fine pass's box, well centred, holds too little floor
+// for the plane filter, and the cluster filter removes floor and ladder
+// together. The bounds leave about half again as much.
 TEST(LadderPaperGraph, FindsTheLadderOfPatternOne) {
-  const Detection d = detect("ladder_paper.yaml", "pattern1.yaml", "paper_p1");
-  EXPECT_TRUE(d.found);
-  EXPECT_LT(d.error.position_m, 0.10) << "x " << d.error.position_xyz_m.transpose();
-  EXPECT_LT(std::hypot(d.error.position_xyz_m.x(), d.error.position_xyz_m.y()), 0.05);
-  EXPECT_LT(d.error.rotation_deg, 5.0);
+  const sim::Scene scene = sim::load_scene(test::source_dir() + "/scenes/pattern1.yaml");
+  const sim::Scan scan = sim::simulate_scan(scene);
+  const std::string scan_path = write_scan(scan.cloud, test::temporary_dir("graph_paper_p1"));
+  int found = 0;
+  double horizontal = 0, rotation = 0, position = 0;
+  const int seeds = 5;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    const auto graph = validate_graph(parse_graph_file(test::source_dir() + "/graphs/ladder_paper.yaml"), test::registry(),
+                                      {{"scene", scan_path},
+                                       {"model", test::source_dir() + "/data/models/ladder.stl"},
+                                       {"seed", std::to_string(seed)}});
+    Executor executor(graph);
+    const RunResult result = executor.run();
+    const Value found_value = result.output(graph, "found");
+    found += !found_value.empty() && found_value.get<bool>();
+    const eval::PoseError e = eval::pose_error(result.output(graph, "pose").get<Pose>().matrix, scan.T_sensor_model.at(0),
+                                               result.output(graph, "model").get<Model>().symmetries);
+    EXPECT_LT(e.position_m, 0.10) << "seed " << seed << ": x " << e.position_xyz_m.transpose();
+    horizontal += std::hypot(e.position_xyz_m.x(), e.position_xyz_m.y()) / seeds;
+    rotation += e.rotation_deg / seeds;
+    position += e.position_m / seeds;
+  }
+  EXPECT_GE(found, seeds - 1);
+  EXPECT_LT(horizontal, 0.025);
+  EXPECT_LT(rotation, 2.5);
+  EXPECT_LT(position, 0.06);
 }
 
 // The default graph: under 1 cm and 1 deg on both of the paper's patterns.
