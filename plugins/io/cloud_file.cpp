@@ -6,7 +6,7 @@
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/common/io.h>  // getFieldSize
 #include <pcl/console/print.h>
-#include <pcl/io/pcd_io.h>
+#include <pcl/io/pcd_io.h>  // the writer
 #include <pcl/io/ply_io.h>
 
 #include <algorithm>
@@ -118,12 +118,40 @@ Columns blob_columns(const std::string& path, const pcl::PCLPointCloud2& blob) {
 }
 
 Columns read_pcd(const std::string& path) {
-  const std::string problem = pcd_header_problem(path);
-  if (!problem.empty()) throw std::runtime_error(path + ": malformed pcd file: " + problem);
-  pcl::PCLPointCloud2 blob;
-  pcl::PCDReader reader;
-  if (reader.read(path, blob) < 0) throw std::runtime_error(path + ": malformed or unreadable pcd file");
-  return blob_columns(path, blob);
+  const PcdCloud pcd = read_pcd_file(path);
+  auto column = [&](const std::string& name) -> const std::vector<float>* {
+    for (std::size_t k = 0; k < pcd.fields.size(); ++k) {
+      if (pcd.fields[k] != name) continue;
+      if (pcd.counts[k] != 1)
+        throw std::runtime_error(path + ": field '" + name + "' holds " + std::to_string(pcd.counts[k]) +
+                                 " values a point, not one coordinate");
+      return &pcd.columns[k];
+    }
+    return nullptr;
+  };
+  Columns out;
+  std::vector<float>* coordinates[3] = {&out.x, &out.y, &out.z};
+  const char* names[3] = {"x", "y", "z"};
+  for (int i = 0; i < 3; ++i) {
+    const std::vector<float>* values = column(names[i]);
+    if (!values) {
+      std::string all;
+      for (const auto& f : pcd.fields) all += (all.empty() ? "" : " ") + f;
+      throw std::runtime_error(path + ": the file has no '" + names[i] + "' coordinate (its fields: " + all + ")");
+    }
+    *coordinates[i] = *values;
+  }
+  const char* normal_names[3] = {"normal_x", "normal_y", "normal_z"};
+  std::vector<float>* normals[3] = {&out.nx, &out.ny, &out.nz};
+  bool all_normals = true;
+  for (const char* name : normal_names) {
+    bool single = false;
+    for (std::size_t k = 0; k < pcd.fields.size(); ++k) single = single || (pcd.fields[k] == name && pcd.counts[k] == 1);
+    all_normals = all_normals && single;
+  }
+  if (all_normals)
+    for (int i = 0; i < 3; ++i) *normals[i] = *column(normal_names[i]);
+  return out;
 }
 
 bool is_colour(const std::string& name) {

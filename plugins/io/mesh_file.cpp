@@ -7,6 +7,7 @@
 #include <pcl/io/vtk_lib_io.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstring>
 #include <fstream>
 #include <filesystem>
@@ -92,15 +93,19 @@ void estimate_outward_normals(PointCloud& cloud) {
 
 // A binary STL's header declares its triangle count, which VTK's reader
 // allocates for before reading a byte of them (gigabytes from a 100-byte
-// file): the count must fit the file. A file VTK reads as ASCII ("solid"
-// and text) grows as it is read and needs no check.
+// file): the count must fit the file. VTK reads a file as binary when its
+// first 256 bytes hold anything but printable text and white space, even
+// after "solid"; one it reads as ASCII grows as it is read.
 void check_stl_size(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   char head[256] = {};
   in.read(head, sizeof head);
   const std::size_t got = static_cast<std::size_t>(in.gcount());
-  bool text = got >= 5 && std::string(head, 5) == "solid";
-  for (std::size_t i = 0; i < got && text; ++i) text = static_cast<unsigned char>(head[i]) < 128 && head[i] != 0;
+  bool text = true;
+  for (std::size_t i = 0; i < got && text; ++i) {
+    const unsigned char c = static_cast<unsigned char>(head[i]);
+    text = std::isprint(c) || std::isspace(c);
+  }
   if (text) return;
   const std::uintmax_t size = fs::file_size(path);
   if (size < 84) throw std::runtime_error(path + ": malformed STL file (" + std::to_string(size) + " bytes, less than a binary STL's header)");

@@ -148,6 +148,11 @@ PlyHeader read_ply_header(const std::string& path) {
   }
   if (!end_seen) fail(path, "the header has no end_header line");
   if (!format_seen) fail(path, "the header has no format line");
+  // Items of no bytes would be counted through one by one, by PCL too: a
+  // count of 10^18 is a hang in a file of a hundred bytes.
+  for (const auto& e : header.elements)
+    if (e.properties.empty() && e.count > 0)
+      fail(path, "element '" + clip(e.name) + "' declares " + std::to_string(e.count) + " items but no properties");
   header.body_line = number + 1;
 
   std::error_code ec;

@@ -19,6 +19,8 @@ struct Hostile {
   std::string option;  // --param scene=..., --param model=..., or validate / simulate
 };
 
+void PrintTo(const Hostile& c, std::ostream* out) { *out << c.option << " " << c.name; }
+
 std::string hostile_dir() { return ladderflow::test::source_dir() + "/tests/hostile"; }
 
 std::string generated_dir() {

@@ -69,6 +69,41 @@ TEST_F(ReaderRegression, CompressedPcdClaimingMoreThanLzfCanUnpack) {
             lying + ": malformed pcd file: the file is truncated: its compressed body declares 99 bytes but 8 follow it");
 }
 
+// PCL's header parser took each of these and then crashed (SEGV in
+// PCDReader::read or readBodyBinary, a use after free, a std::string of
+// 2^63 bytes) instead of refusing the file.
+TEST_F(ReaderRegression, PcdHeadersPclMisreads) {
+  const std::string body(4 * 12, '\0');
+  const std::string fields = "FIELDS x y z\n";
+  const std::string rest = "COUNT 1 1 1\nWIDTH 4\nHEIGHT 1\nPOINTS 4\nDATA binary\n";
+  for (const auto& [header, problem] : std::vector<std::pair<std::string, std::string>>{
+           {fields + "SIZE 2 4 4\nTYPE F F F\n" + rest, "field 'x' has TYPE F and SIZE 2, which PCD has not"},
+           {fields + "SIZE 4 4 4\nTYPE IF F F\n" + rest, "field 'x' has TYPE IF and SIZE 4, which PCD has not"},
+           {fields + "SIZE 4 4 4\nTYPE F F F\nCOUNT 0 1 1\nWIDTH 4\nHEIGHT 1\nPOINTS 4\nDATA binary\n",
+            "field 'x' has a COUNT that is not a whole number from 1 to 100000"},
+           {fields + "SIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 4T 1\nHEIGHT 1\nPOINTS 4\nDATA binary\n",
+            "the PCD header's WIDTH is not one whole number"},
+           {fields + "SIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 4\nHEIGHT 2\nPOINTS 4\nDATA binary\n",
+            "the PCD header's WIDTH 4 times HEIGHT 2 is not its POINTS 4"},
+           {"SIZE 4 4 4\n" + fields + "TYPE F F F\n" + rest, "line 1 of the header: SIZE before FIELDS"},
+           {fields + "SIZE 4 4 4\nTYPE F F F\n FIELDS x\n" + rest, "line 4 of the header: it begins with a space"},
+           {fields + "SIZE 4 4 4\nTYPE F F F\n\x01\n" + rest, "line 4 of the header: it holds a control character"},
+           {fields + fields + "SIZE 4 4 4\nTYPE F F F\n" + rest, "line 2 of the header: FIELDS a second time"}}) {
+    const auto path = write("header.pcd", header + body);
+    EXPECT_EQ(error_of("io.read_cloud", path), path + ": malformed pcd file: " + problem);
+  }
+}
+
+// An element of no properties and a count of 10^18: counted through one by
+// one (a hang, libFuzzer's timeout).
+TEST_F(ReaderRegression, PlyElementWithoutPropertiesAndAHugeCount) {
+  const auto path = write("empty_element.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty float x\n"
+                                               "property float y\nproperty float z\nelement face 1000000000000000000\n"
+                                               "end_header\n" + std::string(12, '\0'));
+  EXPECT_EQ(error_of("io.read_cloud", path),
+            path + ": malformed ply file: element 'face' declares 1000000000000000000 items but no properties");
+}
+
 // Two 'x' columns were read as one of twice the length, and the points
 // were then read past the end of 'y' (heap-buffer-overflow).
 TEST_F(ReaderRegression, PlyPropertyDeclaredTwice) {
@@ -84,6 +119,11 @@ TEST_F(ReaderRegression, BinaryStlDeclaringMoreTrianglesThanItHolds) {
   const auto path = write("huge.stl", std::string(80, ' ') + u32(0x04202020) + std::string(200, '\0'));
   EXPECT_EQ(error_of("io.read_model", path), path + ": the file is truncated: its header declares 69214240 triangles "
                                                     "(3460712084 bytes) but it has 284 bytes");
+  // "solid" and text, but a control character: VTK reads it as binary.
+  const auto solid = write("solid.stl", "solid seed\n  facet normal 0 0 1\n    outer loop\n      ver\x06\x06tex 0 0 0\n" +
+                                            std::string(80, '\x06') + "\n");
+  EXPECT_NE(error_of("io.read_model", solid).find(solid + ": the file is truncated: its header declares "), std::string::npos)
+      << error_of("io.read_model", solid);
   const auto tiny = write("tiny.stl", "\x01\x02");
   EXPECT_EQ(error_of("io.read_model", tiny), tiny + ": malformed STL file (2 bytes, less than a binary STL's header)");
 }
