@@ -9,6 +9,7 @@ params:
   scene: {default: "${graph_dir}/../data/scans/pattern1.pcd", doc: "the scan (PCD or PLY), sensor frame"}
   model: {default: "${graph_dir}/../data/models/ladder.stl", doc: "the ladder model (STL, PLY, OBJ or PCD), model frame"}
   seed: {default: 1, doc: seed of every random stage}
+  gravity: {default: auto, doc: "gravity in the sensor frame, [x, y, z] (only the direction counts), or auto: estimated from the scan"}
 
 nodes:
   - id: scan
@@ -16,7 +17,7 @@ nodes:
     params: {path: "${scene}"}
   - id: search_volume            # the same volume as graphs/ladder.yaml searches
     type: filters.crop_box
-    params: {center_m: [4.3, 0.0, 0.5], size_m: [8.0, 12.0, 7.0]}
+    params: {center_m: [0.0, 0.0, 0.5], size_m: [16.0, 16.0, 7.0]}
   - id: downsample
     type: filters.voxel_grid
     params: {leaf_m: 0.05}
@@ -39,8 +40,17 @@ nodes:
     type: registration.icp_cloud
     params: {distances_m: [0.1, 0.05], iterations: 15, snap_to_floor: false}
 
+  - id: level                    # the level frame (sensor at the origin, z against gravity), as in ladder.yaml
+    type: geometry.gravity_frame
+    params: {gravity: "${gravity}", seed: "${seed}"}
+  - id: to_sensor                # T_sensor_model = T_sensor_level * T_level_model
+    type: geometry.compose_poses
+
 edges:
-  - scan.out -> search_volume.in
+  - scan.out -> level.in
+  - level.sensor_from_level -> to_sensor.a
+  - refine.pose -> to_sensor.b
+  - level.out -> search_volume.in
   - search_volume.out -> downsample.in
   - downsample.out -> scene_normals.in
   - model.cloud -> model_downsample.in
@@ -52,7 +62,8 @@ edges:
   - scene_normals.out -> refine.scene
 
 outputs:
-  pose: refine.pose
+  pose: to_sensor.pose
+  gravity: level.json
   found: align.converged
   score: align.inlier_fraction
   model: model.model

@@ -43,12 +43,9 @@ nodes:
   - id: planes
     type: filters.remove_planes
     params: {distance_m: 0.02, min_area_m2: 1.5, max_kept_planes: 3, max_fit_points: 4000, max_iterations: 150, cell_m: 0.03, noise_adaptive: true, ransac: own, seed: "${seed}"}
-  - id: veil_normals             # the mixed pixels behind every depth edge are a sheet along the beams:
-    type: features.normals       # a ladder in front of a wall would otherwise look as thick as the gap
-    params: {radius_m: 0.08, viewpoint_m: [0, 0, 0]}
-  - id: veil
-    type: filters.remove_veil_points
-    params: {max_cosine: 0.2}
+  - id: veil                     # the mixed pixels behind every depth edge, a sheet along the beams: a ladder
+    type: filters.remove_veil_points  # before a wall would look as thick as the gap (they stay: they hold far ladders together)
+    params: {radius_m: 0.08, max_cosine: 0.2}
   - id: nonplanar
     type: filters.remove_large_clusters
     params: {tolerance_m: 0.05, max_thickness_m: 0.10, min_extent_m: 0.3}
@@ -101,9 +98,9 @@ edges:
   - level.out -> search_volume.in
   - search_volume.out -> downsample.in
   - downsample.out -> planes.in
-  - planes.out -> veil_normals.in
-  - veil_normals.out -> veil.in
-  - veil.out -> nonplanar.in
+  - planes.out -> veil.in
+  - planes.out -> nonplanar.in
+  - veil.surface -> nonplanar.surface
   - planes.noise_sigma_m -> nonplanar.noise_sigma
   - nonplanar.out -> patches.in
   - patches.out -> noise.in
@@ -111,6 +108,7 @@ edges:
   - model.model -> hypotheses.model
   - planes.floor_z_m -> hypotheses.floor_z
   - planes.kept_planes -> planar_downsample.in
+  - nonplanar.removed_points -> hypotheses.attached
   - planar_downsample.out -> hypotheses.planar
   - level.out -> fine_crop.in
   - roi.box -> fine_crop.box

@@ -9,6 +9,7 @@ params:
   scene: {default: "${graph_dir}/../data/scans/pattern1.pcd", doc: "the scan (PCD or PLY), sensor frame"}
   model: {default: "${graph_dir}/../data/models/ladder.stl", doc: "the ladder model (STL, PLY, OBJ or PCD), model frame"}
   seed: {default: 1, doc: seed of every random stage}
+  gravity: {default: auto, doc: "gravity in the sensor frame, [x, y, z] (only the direction counts), or auto: estimated from the scan"}
   c: {default: 1.0, doc: "Eq. (7) coefficient: K = G + c S, or (G, c S)"}
   # concat: the reading that reproduces the paper best (docs/results.md, section 1)
   keypoint_form: {default: concat, doc: "concat: the key-point is the 6-vector (G, c S) (2.2.3 A), ICP moving G alone; sum: K = G + c S (Eq. 7)"}
@@ -90,8 +91,17 @@ nodes:
   - id: pose
     type: geometry.compose_poses
 
+  - id: level                    # the level frame (sensor at the origin, z against gravity), as in ladder.yaml
+    type: geometry.gravity_frame
+    params: {gravity: "${gravity}", seed: "${seed}"}
+  - id: to_sensor                # T_sensor_model = T_sensor_level * T_level_model
+    type: geometry.compose_poses
+
 edges:
-  - scan.out -> pass_through.in
+  - scan.out -> level.in
+  - level.sensor_from_level -> to_sensor.a
+  - pose.pose -> to_sensor.b
+  - level.out -> pass_through.in
   - roi.box -> pass_through.box
   - pass_through.out -> downsample.in
   - downsample.out -> planes.in
@@ -114,7 +124,8 @@ edges:
   - {from: icp.pose, to: icp.initial, feedback: true, initial: null}
 
 outputs:
-  pose: pose.pose
+  pose: to_sensor.pose
+  gravity: level.json
   score: icp.fitness
   found: icp.converged
   model: model.model

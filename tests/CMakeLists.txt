@@ -31,7 +31,8 @@ add_executable(ladderflow_tests
   simulation/test_simulation.cpp
   simulation/test_sensor_attitudes.cpp
   simulation/test_simulation_cli.cpp
-  graphs/test_ladder_graphs.cpp)
+  graphs/test_ladder_graphs.cpp
+  graphs/test_ladder_attitudes.cpp)
 target_link_libraries(ladderflow_tests PRIVATE ladderflow_framework ladderflow_simulation ladderflow_evaluation
   GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(ladderflow_tests PRIVATE

@@ -107,8 +107,19 @@ class Validator {
         result_.params[param.name] = override_it->second;
       } else if (param.default_value && param.default_value->kind == RawValue::Kind::Scalar) {
         result_.params[param.name] = param.default_value->scalar;  // ${...} expanded below
+      } else if (param.default_value && param.default_value->kind == RawValue::Kind::Sequence) {
+        // A list of numbers (a gravity direction) travels as its text
+        // "[x, y, z]", as it would come from --param; the node reads it.
+        std::string text = "[";
+        bool scalars = true;
+        for (const auto& item : param.default_value->items) {
+          scalars = scalars && item.kind == RawValue::Kind::Scalar;
+          text += (text.size() > 1 ? ", " : "") + item.scalar;
+        }
+        if (scalars) result_.params[param.name] = text + "]";
+        else fail(param.where, "graph parameter '" + param.name + "' must have a single value or a flat list as its default");
       } else if (param.default_value && param.default_value->kind != RawValue::Kind::Null) {
-        fail(param.where, "graph parameter '" + param.name + "' must have a single value as its default");
+        fail(param.where, "graph parameter '" + param.name + "' must have a single value or a flat list as its default");
       } else {
         missing_params_.insert(param.name);
       }

@@ -15,6 +15,7 @@ namespace ladderflow {
 struct ClusterFilterResult {
   PointCloud kept;
   std::int64_t removed = 0;
+  std::vector<int> removed_points;  // indices in the input, ascending
 };
 
 // `remove(cluster, shape)` says whether a cluster goes.
@@ -26,11 +27,13 @@ ClusterFilterResult filter_clusters(const PointCloud& cloud, const ClusterTolera
     const PointShape shape = point_shape(cloud.points, cluster);
     if (remove(cluster, shape)) {
       ++result.removed;
+      result.removed_points.insert(result.removed_points.end(), cluster.begin(), cluster.end());
       continue;
     }
     kept.insert(kept.end(), cluster.begin(), cluster.end());
   }
   std::sort(kept.begin(), kept.end());
+  std::sort(result.removed_points.begin(), result.removed_points.end());
   result.kept = select(cloud, kept);
   return result;
 }

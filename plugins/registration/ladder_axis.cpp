@@ -131,6 +131,9 @@ class LadderAxis : public Node {
     c.optional_input("planar", PortType::Cloud,
                      "more candidates, clustered on their own: the points of the planes plane removal kept "
                      "(a ladder whose cluster touches clutter is still alone on its plane)");
+    c.optional_input("attached", PortType::Cloud,
+                     "points of clusters too thick or wide for a ladder (filters.remove_large_clusters' removed_points): "
+                     "each is split along its planes, where a ladder bolted to a wall lies apart from it");
     c.output("pose", PortType::Pose, "T_sensor_model of the best hypothesis (identity if none)");
     c.output("score", PortType::Scalar, "its score: shape, times the share of the visible model the candidates confirm");
     c.output("found", PortType::Boolean, "whether any cluster fits");
@@ -181,28 +184,45 @@ class LadderAxis : public Node {
     // returns) in its cluster, which is then too wide or too thick to be a
     // ladder; its rails and rungs still lie in one plane of their own.
     // Each such cluster is split along its dominant plane, once.
-    const std::size_t whole_clusters = uprights.size();
-    for (std::size_t i = 0; i < whole_clusters; ++i) {
-      const Upright& u = uprights[i];
+    std::vector<const Upright*> to_split;
+    for (const auto& u : uprights) to_split.push_back(&u);
+    std::vector<Upright> attached;
+    if (context.has_input("attached")) {
+      const PointCloud& source = context.input<PointCloud>("attached");
+      for (auto& c : euclidean_clusters(source, tolerance_.m, min_points_, tolerance_.per_m))
+        if (auto u = upright_cluster(source, std::move(c), 1.5)) attached.push_back(std::move(*u));  // any direction: its planes are judged
+      for (const auto& u : attached) to_split.push_back(&u);
+    }
+    std::vector<Upright> split;
+    for (std::size_t i = 0; i < to_split.size(); ++i) {
+      const Upright& u = *to_split[i];
       const bool too_wide = u.width() > (1 + width_tolerance_) * size.width;
       if (!(too_wide || robust_thickness(u.cloud->points, u.indices, u.shape) > 2 * size.depth + 0.05)) continue;
       if (u.indices.size() < static_cast<std::size_t>(2 * min_points_)) continue;
       std::vector<Eigen::Vector3f> points;
       for (int k : u.indices) points.push_back(u.cloud->points[k]);
-      const auto plane = PlaneRansac(points).fit(0.03f, 200, 7 + i);
-      if (!plane || std::abs((*plane)[2]) > std::sin(max_lean_)) continue;  // a ladder's face is upright
-      PointCloud inliers;
-      for (const auto& p : points)
-        if (std::abs(plane->head<3>().dot(p) + (*plane)[3]) < 0.03f) inliers.points.push_back(p);
-      split_sources.push_back(std::make_unique<PointCloud>(std::move(inliers)));
-      for (auto& c : euclidean_clusters(*split_sources.back(), tolerance_.m, min_points_, tolerance_.per_m))
-        if (auto v = upright_cluster(*split_sources.back(), std::move(c), max_lean_); v && v->height() >= min_height)
-          uprights.push_back(std::move(*v));
+      // Up to three planes: a curved wall's flattest strip may come first.
+      for (int attempt = 0; attempt < 3 && points.size() >= static_cast<std::size_t>(min_points_); ++attempt) {
+        const auto plane = PlaneRansac(points).fit(0.03f, 200, 7 + 31 * i + static_cast<std::uint64_t>(attempt));
+        if (!plane) break;
+        PointCloud inliers;
+        std::vector<Eigen::Vector3f> rest;
+        for (const auto& p : points)
+          (std::abs(plane->head<3>().dot(p) + (*plane)[3]) < 0.03f ? inliers.points : rest).push_back(p);
+        points.swap(rest);
+        if (std::abs((*plane)[2]) > std::sin(max_lean_)) continue;  // a ladder's face is upright
+        split_sources.push_back(std::make_unique<PointCloud>(std::move(inliers)));
+        for (auto& c : euclidean_clusters(*split_sources.back(), tolerance_.m, min_points_, tolerance_.per_m))
+          if (auto v = upright_cluster(*split_sources.back(), std::move(c), max_lean_); v && v->height() >= min_height)
+            split.push_back(std::move(*v));
+      }
     }
+    for (auto& v : split) uprights.push_back(std::move(v));
 
     // Every candidate point, for confirming a posed model.
     PointCloud evidence = cloud;
     if (planar) evidence.points.insert(evidence.points.end(), planar->points.begin(), planar->points.end());
+    for (const auto& part : split_sources) evidence.points.insert(evidence.points.end(), part->points.begin(), part->points.end());
     const NearestDistances<pcl::PointXYZ> nearest(pcl_bridge::to_pcl(evidence));
     // A share, so a sample will do: 600 of the visible points (the model's
     // points are in random order) put it within a few per cent, and every

@@ -89,7 +89,7 @@ class ModelCoverage : public Node {
            "is confirmed within 0.8 x range x this angle when that is larger")
         .range(0, 10).with_unit("deg");
     c.real("min_coverage", 0.5, "share of visible model points that must be confirmed").range(0, 1);
-    c.real("min_coverage_without_holes", 0.75,
+    c.real("min_coverage_without_holes", 0.62,
            "the share needed when the holes cannot be judged (near edge on): without them a post or a plank "
            "confirms as much of the model as a ladder").range(0, 1);
     c.real("max_hidden_share", 0.5, "more of the model hidden behind nearer returns than this is too little to tell").range(0, 1);
@@ -198,10 +198,27 @@ class ModelCoverage : public Node {
         if (f > best_other) best_other = f, best_k = k;
         closest = std::min(closest, std::abs(f - fit));
       }
+      // Across the rungs: sparse scan lines (a 32-ring lidar) confirm rungs
+      // wherever the model slides along them; only the rails pin it, and a
+      // pose that fits better a few centimetres to the side is not settled.
+      double best_side = -1e9, best_offset = 0;
+      for (double dx : {-0.10, -0.05, 0.05, 0.10}) {
+        Eigen::Matrix4d side = pose;
+        side.topRightCorner<3, 1>() += dx * pose.block<3, 1>(0, 0);
+        const Judgement s = judge(model, side, nearest, sight, holes, ends);
+        const double f = s.expected >= min_visible_ ? s.coverage() - s.occupancy(min_hole_samples_) - s.end_fill(min_end_samples_) : -1;
+        if (f > best_side) best_side = f, best_offset = dx;
+      }
+      fits += ", \"fit_side\": " + fixed(best_side);
       const double floor_z = context.has_input("floor_z") ? context.input<double>("floor_z") : std::nan("");
       const bool on_floor = std::isfinite(floor_z) && std::abs(pose(2, 3) - floor_z) < 0.05;
       const std::string step = "\"step_m\": " + fixed(dims.pitch);
-      if (best_other > fit + shift_margin_) {
+      if (best_side > fit + shift_margin_) {
+        found = false;
+        reason += "; the pose " + fixed(100 * std::abs(best_offset), 0) + " cm to the side fits better (" + fixed(best_side, 2) +
+                  " against " + fixed(fit, 2) + "): the fit across the rungs is not settled";
+        origin = "{\"along_rails\": \"not judged\", " + step + ", " + fits + "}";
+      } else if (best_other > fit + shift_margin_) {
         found = false;
         reason += "; the pose one rung pitch " + std::string(best_k < 0 ? "down" : "up") + " the rails fits better (" +
                   fixed(best_other, 2) + " against " + fixed(fit, 2) + "): the origin along the rails is wrong";
@@ -333,7 +350,7 @@ class ModelCoverage : public Node {
     return samples;
   }
 
-  double min_coverage_without_holes_ = 0.75, max_hidden_share_ = 0.5;
+  double min_coverage_without_holes_ = 0.62, max_hidden_share_ = 0.5;
   double inlier_ = 0.03, angular_step_ = 0.6 * M_PI / 180, min_coverage_ = 0.5, max_range_ = 30, hole_grid_ = 0.03,
          max_hole_occupancy_ = 0.25, margin_ = 0.25, shift_margin_ = 0.05;
   std::size_t min_visible_ = 150, min_hole_samples_ = 60, min_end_samples_ = 5;

@@ -268,3 +268,116 @@ TEST(FpfhRansac, AlignsAShapeToAMovedCopy) {
   // Same seed, same answer.
   EXPECT_EQ(run("registration.fpfh_ransac", params, {{"source", source}, {"target", target}}).at("pose").get<Pose>().matrix, pose);
 }
+
+namespace {
+
+// A floor 1.2 m below a sensor, and two walls, seen from a sensor turned
+// by `R_sensor_level` (level-frame points p appear at R p).
+PointCloud tilted_room(const Eigen::Matrix3d& R_sensor_level) {
+  PointCloud room;
+  for (double x = -4; x <= 6; x += 0.05)
+    for (double y = -4; y <= 4; y += 0.05) room.points.push_back((R_sensor_level * Eigen::Vector3d(x, y, -1.2)).cast<float>());
+  for (double y = -4; y <= 4; y += 0.05)
+    for (double z = -1.2; z <= 2; z += 0.05) room.points.push_back((R_sensor_level * Eigen::Vector3d(6, y, z)).cast<float>());
+  for (double x = -4; x <= 6; x += 0.05)
+    for (double z = -1.2; z <= 2; z += 0.05) room.points.push_back((R_sensor_level * Eigen::Vector3d(x, 4, z)).cast<float>());
+  return room;
+}
+
+double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180 / M_PI;
+}
+
+}  // namespace
+
+TEST(GravityFrame, EstimatesGravityFromTheFloorOfATiltedSensor) {
+  const Eigen::Matrix3d R = (Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(-0.3, Eigen::Vector3d::UnitX())).toRotationMatrix();
+  Params params;
+  const auto out = run("geometry.gravity_frame", params, {{"in", Value::of(tilted_room(R))}});
+  const auto json = nlohmann::json::parse(out.at("json").get<std::string>());
+  EXPECT_EQ(json["source"], "floor");
+  const Eigen::Vector3d g(json["direction_sensor"][0], json["direction_sensor"][1], json["direction_sensor"][2]);
+  EXPECT_LT(angle_deg(g, R * -Eigen::Vector3d::UnitZ()), 0.05);
+  // In the level frame the floor is flat, 1.2 m below the sensor.
+  const auto& level = out.at("out").get<PointCloud>().points;  // the floor's points come first
+  for (std::size_t i = 0; i < 100; ++i) EXPECT_NEAR(level[i].z(), -1.2, 1e-3);
+  const Eigen::Matrix4d back = out.at("sensor_from_level").get<Pose>().matrix * out.at("level_from_sensor").get<Pose>().matrix;
+  EXPECT_TRUE(back.isIdentity(1e-9));
+}
+
+TEST(GravityFrame, TakesAGivenGravityUpsideDownAndRejectsNonsense) {
+  const Eigen::Matrix3d upside_down = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  Params params;
+  params.set("gravity", std::string("[0, 0, 2]"));  // only the direction counts
+  const auto out = run("geometry.gravity_frame", params, {{"in", Value::of(tilted_room(upside_down))}});
+  const auto json = nlohmann::json::parse(out.at("json").get<std::string>());
+  EXPECT_EQ(json["source"].get<std::string>().rfind("given", 0), 0u) << json.dump();
+  EXPECT_NEAR(json["tilt_deg"].get<double>(), 180, 0.1);
+  EXPECT_NEAR(out.at("out").get<PointCloud>().points[0].z(), -1.2, 1e-3);
+  for (const std::string bad : {"up", "[0, 0]", "[0, 0, 0]", "[1, 2, 3, 4]"}) {
+    params.set("gravity", bad);
+    try {
+      run("geometry.gravity_frame", params, {{"in", Value::of(PointCloud{})}});
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const std::exception& e) {
+      EXPECT_NE(std::string(e.what()).find("gravity must be auto or a direction"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(RemoveVeilPoints, RemovesTheSheetAlongTheBeamsAndKeepsARail) {
+  PointCloud cloud;
+  // A veil: points along the beams between a near edge at 2 m and a wall at 2.5 m.
+  for (double z = -0.5; z <= 0.5; z += 0.02)
+    for (double r = 2.05; r < 2.45; r += 0.02) cloud.points.emplace_back(r, 0.3 * r / 2.0, z);
+  const std::size_t veil = cloud.size();
+  // A thin upright rail far away: a line across the beams.
+  for (double z = -1; z <= 1; z += 0.03) cloud.points.emplace_back(5.0, -1.0, z);
+  Params params;
+  const auto out = run("filters.remove_veil_points", params, {{"in", Value::of(cloud)}});
+  EXPECT_GT(out.at("removed").get<std::int64_t>(), static_cast<std::int64_t>(0.9 * veil));
+  const auto& surface = out.at("surface").get<Indices>().values;
+  std::size_t rail_kept = 0;
+  for (int i : surface) rail_kept += static_cast<std::size_t>(i) >= veil;
+  EXPECT_EQ(rail_kept, cloud.size() - veil);
+}
+
+// One rung pitch up the rails, every rung lines up again: the rails' ends
+// in view must refuse the shifted pose.
+TEST(ModelCoverage, RefusesAPoseOneRungPitchAlongTheRails) {
+  const Model model = ladder_model();
+  const Eigen::Matrix4d pose = facing_pose(2.5, 0.0, 90, -1.2);
+  PointCloud scan = visible_scan(model, pose);
+  Params params;
+  const auto right = run("verification.model_coverage", params,
+                         {{"model", Value::cloud_with_normals(model.cloud)}, {"scene", Value::of(scan)}, {"pose", Value::of(Pose{pose})},
+                          {"view", Value::of(scan)}});
+  EXPECT_TRUE(right.at("found").get<bool>()) << right.at("reason").get<std::string>();
+  EXPECT_EQ(nlohmann::json::parse(right.at("origin").get<std::string>())["along_rails"], "decided");
+  for (double shift : {0.3, -0.3, 0.6}) {
+    Eigen::Matrix4d wrong = pose;
+    wrong(2, 3) += shift;
+    const auto out = run("verification.model_coverage", params,
+                         {{"model", Value::cloud_with_normals(model.cloud)}, {"scene", Value::of(scan)}, {"pose", Value::of(Pose{wrong})},
+                          {"view", Value::of(scan)}});
+    EXPECT_FALSE(out.at("found").get<bool>()) << "shift " << shift << ": " << out.at("reason").get<std::string>();
+  }
+}
+
+// Only the middle of a tall ladder in view: found, the origin ambiguous by the pitch.
+TEST(ModelCoverage, SaysTheOriginIsAmbiguousWhenNeitherEndIsInView) {
+  const Model model = ladder_model();
+  const Eigen::Matrix4d pose = facing_pose(1.5, 0.0, 90, -1.2);
+  PointCloud scan;
+  for (const auto& p : visible_scan(model, pose).points)
+    if (p.z() > -0.6 && p.z() < 0.9) scan.points.push_back(p);  // the rails' ends out of the field of view
+  Params params;
+  const auto out = run("verification.model_coverage", params,
+                       {{"model", Value::cloud_with_normals(model.cloud)}, {"scene", Value::of(scan)}, {"pose", Value::of(Pose{pose})},
+                        {"view", Value::of(scan)}, {"floor_z", Value::of(-1.2)}});
+  EXPECT_TRUE(out.at("found").get<bool>()) << out.at("reason").get<std::string>();
+  const auto origin = nlohmann::json::parse(out.at("origin").get<std::string>());
+  EXPECT_EQ(origin["along_rails"], "ambiguous") << origin.dump();
+  EXPECT_NEAR(origin["step_m"].get<double>(), 0.3, 0.01);
+  EXPECT_EQ(origin["origin_from"], "floor");
+}

@@ -1,0 +1,142 @@
+// graphs/ladder.yaml on the scans a real robot makes: a tilted sensor (no
+// gravity given), a 360 deg lidar with the ladder behind it, a sensor
+// mounted upside down with gravity given, a ladder half behind a drum, and
+// a tall fixed ladder inside a round tower seen close up. Poses are checked
+// against the simulator's truth; a wrong pose must never be reported found.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "../support/test_support.hpp"
+#include "ladder_geometry.hpp"
+#include "laser_scanner.hpp"
+#include "ladderflow/single_node.hpp"
+#include "pose_metrics.hpp"
+
+using namespace ladderflow;
+
+namespace {
+
+struct Outcome {
+  bool found = false;
+  eval::PoseError error;
+  std::string reason;
+  nlohmann::json gravity, origin;
+};
+
+// Simulates `scene_yaml`, writes its scan (and its ladder's model when the
+// scene gives one), and runs ladder.yaml on it with `params`.
+Outcome run_on_scene(const std::string& scene_yaml, const std::string& name, std::map<std::string, std::string> params = {}) {
+  const std::string dir = test::temporary_dir("attitude_" + name);
+  std::ofstream(dir + "/scene.yaml") << scene_yaml;
+  const sim::Scene scene = sim::load_scene(dir + "/scene.yaml");
+  const sim::Scan scan = sim::simulate_scan(scene);
+  Params write;
+  write.set("path", dir + "/scan.pcd");
+  run_single_node(test::registry(), "io.write_cloud", write, {{"in", Value::of(scan.cloud)}});
+  params["scene"] = dir + "/scan.pcd";
+  if (!scene.ladders.empty()) {
+    sim::write_binary_stl(dir + "/model.stl", sim::triangulate(sim::ladder_primitives(scene.ladders[0].spec)));
+    params["model"] = dir + "/model.stl";
+  }
+  const auto graph = validate_graph(parse_graph_file(test::source_dir() + "/graphs/ladder.yaml"), test::registry(), params);
+  Executor executor(graph);
+  const RunResult result = executor.run();
+  Outcome o;
+  o.found = result.output(graph, "found").get<bool>();
+  o.reason = result.output(graph, "reason").get<std::string>();
+  o.gravity = nlohmann::json::parse(result.output(graph, "gravity").get<std::string>());
+  o.origin = nlohmann::json::parse(result.output(graph, "origin").get<std::string>());
+  if (!scan.T_sensor_model.empty())
+    o.error = eval::pose_error(result.output(graph, "pose").get<Pose>().matrix, scan.T_sensor_model[0],
+                               result.output(graph, "model").get<Model>().symmetries);
+  return o;
+}
+
+std::string room_with_ladder(const std::string& sensor, const std::string& extra = "") {
+  return "name: attitude\nseed: 3\nsensor: " + sensor +
+         "\nroom: {x_m: [-3, 5], y_m: [-3, 3], wall_height_m: 3.2}\nobjects:\n"
+         "  - {type: drum, center_m: [2.2, 1.6], radius_m: 0.3, height_m: 0.9}\n"
+         "  - {type: box, center_m: [3.5, -1.5, 0.4], size_m: [0.6, 0.8, 0.8], yaw_deg: 20}\n" +
+         extra + "ladders:\n  - {position_m: [2.5, 0.3], yaw_deg: 100, lean_deg: 5}\n";
+}
+
+void expect_right_pose(const Outcome& o, const std::string& what) {
+  EXPECT_TRUE(o.found) << what << ": " << o.reason;
+  EXPECT_LT(o.error.position_m, 0.05) << what << ": " << o.reason;
+  EXPECT_LT(o.error.rotation_deg, 5.0) << what << ": " << o.reason;
+}
+
+}  // namespace
+
+// Pitch and roll together, no gravity given: gravity comes from the floor.
+TEST(LadderAttitude, EachTiltBinWithGravityEstimated) {
+  for (double tilt : {0.0, 10.0, 20.0, 30.0, 40.0}) {
+    const double pitch = tilt * 0.8, roll = -tilt * 0.6;  // about `tilt` from level
+    char sensor[160];
+    std::snprintf(sensor, sizeof(sensor), "{height_m: 1.1, pitch_deg: %.1f, roll_deg: %.1f, yaw_deg: 15}", pitch, roll);
+    const Outcome o = run_on_scene(room_with_ladder(sensor), "tilt_" + std::to_string(static_cast<int>(tilt)));
+    expect_right_pose(o, "tilt " + std::to_string(tilt));
+    EXPECT_EQ(o.gravity["source"], "floor") << o.gravity.dump();
+  }
+}
+
+// A 360 deg lidar: the ladder is behind the sensor.
+TEST(LadderAttitude, LadderBehindASpinningLidar) {
+  const Outcome o = run_on_scene(
+      "name: behind\nseed: 4\nsensor: {type: spinning_lidar, rings: 128, vertical_fov_deg: 90, columns: 2048, height_m: 1.0}\n"
+      "room: {x_m: [-5, 3], y_m: [-3, 3], wall_height_m: 3.2}\nobjects: []\n"
+      "ladders:\n  - {position_m: [-2.2, -0.4], yaw_deg: -80, lean_deg: 10}\n",
+      "behind");
+  expect_right_pose(o, "behind");
+}
+
+// Mounted upside down (roll 180): with gravity given, any attitude.
+TEST(LadderAttitude, UpsideDownWithGravityGiven) {
+  const Outcome o = run_on_scene(room_with_ladder("{height_m: 1.3, roll_deg: 180}"), "upside_down", {{"gravity", "[0, 0, 1]"}});
+  expect_right_pose(o, "upside down");
+  EXPECT_EQ(o.gravity["source"].get<std::string>().rfind("given", 0), 0u) << o.gravity.dump();
+}
+
+// A drum in front hides the lower part of the ladder: judged on the rest.
+TEST(LadderAttitude, LadderHalfBehindADrum) {
+  const Outcome o = run_on_scene(room_with_ladder("{height_m: 1.2}", "  - {type: drum, center_m: [1.6, 0.2], radius_m: 0.35, height_m: 1.2}\n"),
+                                 "occluded");
+  expect_right_pose(o, "behind a drum");
+  EXPECT_NE(o.reason.find("behind nearer returns"), std::string::npos) << o.reason;
+}
+
+// A 6 m fixed ladder on the curved wall of a tower, 0.8 m away: the lidar
+// sees its lower 2.2 m. (With a 45 deg field of view and no floor in view,
+// the tower's wall and the ladder stay one cluster: docs/results.md.)
+TEST(LadderAttitude, FixedLadderOnACurvedWallSeenInPart) {
+  const Outcome o = run_on_scene(
+      "name: tower\nseed: 5\nsensor: {type: spinning_lidar, rings: 64, vertical_fov_deg: 90, columns: 2048, height_m: 1.0, pitch_deg: 8}\n"
+      "room: {shape: round, radius_m: 1.8, height_m: 8}\nobjects: []\n"
+      "ladders:\n  - {position_m: [1.0, 0.2], mounting: fixed, wall: round, standoff_m: 0.17, model: {height_m: 6.0}}\n",
+      "tower");
+  expect_right_pose(o, "tower");
+}
+
+// A gravity in the graph file itself: a list default travels as the text
+// the node reads, as --param gravity=[...] would give it.
+TEST(LadderAttitude, GravityAsAListDefaultInTheGraph) {
+  const std::string dir = test::temporary_dir("attitude_list_default");
+  std::ifstream in(test::source_dir() + "/graphs/ladder.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string from = "gravity: {default: auto,";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), "gravity: {default: [0, 0, -9.81],");
+  const std::size_t at = text.find("${graph_dir}");
+  for (std::size_t p; (p = text.find("${graph_dir}")) != std::string::npos;) text.replace(p, 12, test::source_dir() + "/graphs");
+  ASSERT_NE(at, std::string::npos);
+  std::ofstream(dir + "/imu.yaml") << text;
+  const auto graph = validate_graph(parse_graph_file(dir + "/imu.yaml"), test::registry(), {});
+  EXPECT_EQ(graph.params.at("gravity"), "[0, 0, -9.81]");
+  Executor executor(graph);
+  const RunResult result = executor.run();
+  const auto gravity = nlohmann::json::parse(result.output(graph, "gravity").get<std::string>());
+  EXPECT_EQ(gravity["source"].get<std::string>().rfind("given", 0), 0u) << gravity.dump();
+  EXPECT_TRUE(result.output(graph, "found").get<bool>()) << result.output(graph, "reason").get<std::string>();
+}
