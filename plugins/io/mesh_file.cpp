@@ -7,7 +7,6 @@
 #include <pcl/io/vtk_lib_io.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cstring>
 #include <fstream>
 #include <filesystem>
@@ -93,9 +92,10 @@ void estimate_outward_normals(PointCloud& cloud) {
 
 // A binary STL's header declares its triangle count, which VTK's reader
 // allocates for before reading a byte of them (gigabytes from a 100-byte
-// file): the count must fit the file. VTK reads a file as binary when its
-// first 256 bytes hold anything but printable text and white space, even
-// after "solid"; one it reads as ASCII grows as it is read.
+// file): the count must fit the file. VTK guesses binary from the share of
+// bytes other than printable text, tabs and line ends in the first 256,
+// even after "solid"; only a file with none is certain to be read as ASCII
+// (which grows as it is read) and goes unchecked.
 void check_stl_size(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   char head[256] = {};
@@ -104,7 +104,7 @@ void check_stl_size(const std::string& path) {
   bool text = true;
   for (std::size_t i = 0; i < got && text; ++i) {
     const unsigned char c = static_cast<unsigned char>(head[i]);
-    text = std::isprint(c) || std::isspace(c);
+    text = (c >= 32 && c < 127) || c == '\n' || c == '\r' || c == '\t';
   }
   if (text) return;
   const std::uintmax_t size = fs::file_size(path);
