@@ -140,3 +140,12 @@ TEST(LadderAttitude, GravityAsAListDefaultInTheGraph) {
   EXPECT_EQ(gravity["source"].get<std::string>().rfind("given", 0), 0u) << gravity.dump();
   EXPECT_TRUE(result.output(graph, "found").get<bool>()) << result.output(graph, "reason").get<std::string>();
 }
+
+TEST(LadderAttitude, AGravityThatIsNoDirectionIsAGraphError) {
+  const auto result = test::run_cli("run '" + test::source_dir() + "/graphs/ladder.yaml' --param gravity=0,0,0");
+  EXPECT_EQ(result.status, 2) << result.output;
+  EXPECT_NE(result.output.find("ladder.yaml:"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("node 'level': gravity must be auto or a direction [x, y, z] (not all zero), not '0,0,0'"),
+            std::string::npos)
+      << result.output;
+}
