@@ -3,6 +3,7 @@
 #include "ascii_number.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -286,7 +287,8 @@ void read_ascii(const std::string& path, const PlyHeader& header, const std::vec
         const PlyProperty& property = e.properties[p];
         if (property.is_list) {
           const double length = next("the length of list '" + property.name + "'");
-          if (length < 0 || length != static_cast<double>(static_cast<long long>(length)))
+          // Checked before the cast: a double beyond long long's range does not convert.
+          if (!(length >= 0 && length <= 4294967295.0) || length != std::floor(length))
             fail(path, at + "list '" + property.name + "' has a length that is not a whole number");
           for (long long k = 0; k < static_cast<long long>(length); ++k) next("list '" + property.name + "'");
         } else {

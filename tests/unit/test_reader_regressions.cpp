@@ -104,6 +104,16 @@ TEST_F(ReaderRegression, PlyElementWithoutPropertiesAndAHugeCount) {
             path + ": malformed ply file: element 'face' declares 1000000000000000000 items but no properties");
 }
 
+// An ASCII list length of 2e58 was cast to long long (undefined behaviour,
+// UBSan in the fuzz target) before its check.
+TEST_F(ReaderRegression, PlyAsciiListLengthBeyondAnyCount) {
+  const auto path = write("long_list.ply", "ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int vertex_indices\n"
+                                           "element vertex 1\nproperty float x\nproperty float y\nproperty float z\n"
+                                           "end_header\n22222222222222222222222222222222222222222222222222222222222 1 2 3\n0 0 0\n");
+  EXPECT_EQ(error_of("io.read_cloud", path),
+            path + ": malformed ply file: line 10 (face 1 of 1): list 'vertex_indices' has a length that is not a whole number");
+}
+
 // Two 'x' columns were read as one of twice the length, and the points
 // were then read past the end of 'y' (heap-buffer-overflow).
 TEST_F(ReaderRegression, PlyPropertyDeclaredTwice) {
