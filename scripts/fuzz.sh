@@ -48,7 +48,11 @@ for target in "${targets[@]}"; do
     # Exit status is the fuzzer's verdict; the log holds the numbers.
     nice -n 19 "$build/fuzz/$target" "$corpus" "$build/seeds/$target" \
       -max_total_time="$left" -print_final_stats=1 -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
-      -artifact_prefix="$crashes/" >"$log" 2>&1 || true
+      -artifact_prefix="$crashes/" >"$log" 2>&1 &
+    fuzzer=$!
+    wait "$fuzzer" || true
+    # The input file the run wrote in /dev/shm (named by its process id).
+    rm -f /dev/shm/ladderflow-fuzz-"$fuzzer".*
     executions=$((executions + $(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1 | grep . || echo 0)))
     last=$(grep -E '^#[0-9]+.*cov: [0-9]+ ft: [0-9]+' "$log" | tail -1 || true)
     if [ -n "$last" ]; then
