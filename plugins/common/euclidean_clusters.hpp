@@ -53,7 +53,13 @@ inline std::vector<std::vector<int>> batch_clusters(const PointCloud& cloud, dou
     const pcl::Indices queries(by_radius.begin() + static_cast<long>(first), by_radius.begin() + static_cast<long>(last));
     std::vector<pcl::Indices> found;
     std::vector<std::vector<float>> squared;
-    index.radiusSearch(*pcl_cloud, queries, link_distance(range[by_radius[last - 1]]), found, squared);
+    // The queries as a cloud of their own: PCL 1.13's FlannSearch sizes its
+    // query matrix by the whole cloud when given indices, and FLANN reads
+    // past it (AddressSanitizer).
+    pcl::PointCloud<pcl::PointXYZ> query_points;
+    query_points.reserve(queries.size());
+    for (int q : queries) query_points.push_back((*pcl_cloud)[q]);
+    index.radiusSearch(query_points, pcl::Indices(), link_distance(range[by_radius[last - 1]]), found, squared);
     for (std::size_t q = 0; q < queries.size(); ++q) {
       const int i = queries[q];
       for (std::size_t k = 0; k < found[q].size(); ++k) {
