@@ -32,8 +32,13 @@ class SceneReader : public SceneYaml {
     if (!root.IsMap()) fail(root, "a scene is a YAML map (name, seed, sensor, room, objects, ladders)");
     check_keys(root, {"name", "seed", "sensor", "room", "objects", "ladders", "doc"}, "the scene");
     Scene scene;
-    scene.name = root["name"] ? root["name"].as<std::string>() : "";
-    if (root["seed"]) scene.seed = static_cast<std::uint64_t>(number(root["seed"], "seed"));
+    scene.name = root["name"] ? SceneYaml::text(root["name"], "name") : "";
+    if (root["seed"]) {
+      const double seed = number(root["seed"], "seed");
+      if (seed < 0 || seed >= 18446744073709551616.0 || seed != std::floor(seed))
+        fail(root["seed"], "seed must be a whole number from 0 to 2^64 - 1");
+      scene.seed = static_cast<std::uint64_t>(seed);
+    }
     if (root["sensor"]) read_sensor(*this, root["sensor"], scene.sensor);
     if (root["room"]) read_room(root["room"], scene);
     if (root["objects"]) {
@@ -104,7 +109,7 @@ class SceneReader : public SceneYaml {
   SceneObject read_object(const YAML::Node& node) const {
     const char* kTypes = "box, wall, drum, pipe, curved_wall";
     if (!node.IsMap() || !node["type"]) fail(node, std::string("an object needs a 'type' (") + kTypes + ")");
-    const std::string type = node["type"].as<std::string>();
+    const std::string type = text(node["type"], "an object's type");
     SceneObject object{type, {}};
     Primitive p;
     if (type == "box" || type == "wall") {
@@ -172,6 +177,11 @@ double SceneYaml::number(const YAML::Node& node, const std::string& what) const 
   }
 }
 
+std::string SceneYaml::text(const YAML::Node& node, const std::string& what) const {
+  if (!node.IsScalar()) fail(node, what + " must be a single value, not a list or a map");
+  return node.Scalar();
+}
+
 std::vector<double> SceneYaml::numbers(const YAML::Node& node, std::size_t n, const std::string& what) const {
   if (!node.IsSequence() || node.size() != n) fail(node, what + " must be a list of " + std::to_string(n) + " numbers");
   std::vector<double> out;
@@ -213,7 +223,7 @@ bool SceneYaml::boolean(const YAML::Node& node, const std::string& what) const {
 void SceneYaml::check_keys(const YAML::Node& map, const std::vector<std::string>& allowed, const std::string& what) const {
   if (!map.IsMap()) fail(map, what + " must be a map");
   for (const auto& entry : map) {
-    const std::string key = entry.first.as<std::string>();
+    const std::string key = text(entry.first, "a key of " + what);
     bool ok = false;
     for (const auto& a : allowed) ok = ok || a == key;
     if (!ok) {

@@ -20,6 +20,8 @@ class SceneYaml {
   [[noreturn]] void fail(const YAML::Node& node, const std::string& message) const;
 
   double number(const YAML::Node& node, const std::string& what) const;
+  // A scalar's text; a list or a map there is an error naming the file.
+  std::string text(const YAML::Node& node, const std::string& what) const;
   std::vector<double> numbers(const YAML::Node& node, std::size_t n, const std::string& what) const;
   double positive(const YAML::Node& node, const std::string& what) const;
   int integer(const YAML::Node& node, int min, int max, const std::string& what) const;

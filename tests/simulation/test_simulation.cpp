@@ -158,3 +158,23 @@ TEST(PoseMetrics, HalfTurnScoresZeroAndErrorsAddUp) {
   edge.rotation_deg = 5.0;  // "under 5 deg": 5 itself fails
   EXPECT_FALSE(eval::is_success(edge));
 }
+
+// What the scene fuzzer found: a list where a name or key belongs, and a
+// seed no generator can take, are errors naming the file, line and column.
+TEST(Simulator, SceneValuesOfTheWrongShapeNameTheFile) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"name: [a, b]\n", "scene.yaml:1:7: name must be a single value, not a list or a map"},
+      {"objects:\n  - {type: {a: 1}}\n", "scene.yaml:2:12: an object's type must be a single value"},
+      {"? [a, b]\n: 1\n", "scene.yaml:1:3: a key of the scene must be a single value"},
+      {"seed: -3\n", "scene.yaml:1:7: seed must be a whole number from 0 to 2^64 - 1"},
+      {"seed: 1e91\n", "scene.yaml:1:7: seed must be a whole number from 0 to 2^64 - 1"},
+  };
+  for (const auto& [text, expected] : cases) {
+    try {
+      sim::parse_scene(text, "scene.yaml");
+      ADD_FAILURE() << text << " was accepted";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+  }
+}
