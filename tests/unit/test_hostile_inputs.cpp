@@ -3,6 +3,7 @@
 // end with exit status 1 or 2 and a message naming the file, or with
 // status 0 and `found: false`; never a crash, a sanitizer report or a hang.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cstdint>
@@ -25,7 +26,9 @@ std::string hostile_dir() { return ladderflow::test::source_dir() + "/tests/host
 
 std::string generated_dir() {
   static const std::string dir = [] {
-    const std::string d = ladderflow::test::temporary_dir("hostile_generated");
+    // One folder per test process: ctest runs the cases in parallel
+    // processes, and a shared folder would be cleared under another's feet.
+    const std::string d = ladderflow::test::temporary_dir("hostile_generated_" + std::to_string(::getpid()));
     auto put = [&](const std::string& name, const std::string& bytes) { std::ofstream(d + "/" + name, std::ios::binary) << bytes; };
     for (const char* empty : {"empty.pcd", "empty.ply", "empty.stl", "empty.obj"}) put(empty, "");
     std::mt19937 rng(20261217);
