@@ -21,6 +21,7 @@
 #include <stdexcept>
 
 #include "../common/gravity_estimate.hpp"
+#include "../common/json_text.hpp"
 #include "ladderflow/plugin.hpp"
 
 namespace ladderflow {
@@ -40,11 +41,7 @@ bool parse_gravity(const std::string& text, Eigen::Vector3d& g) {
   return g.allFinite() && g.norm() > 1e-9;
 }
 
-std::string vec(const Eigen::Vector3d& v) {
-  char text[96];
-  std::snprintf(text, sizeof(text), "[%.6f, %.6f, %.6f]", v.x(), v.y(), v.z());
-  return text;
-}
+std::string vec(const Eigen::Vector3d& v) { return json_vector(v, 6); }
 
 class GravityFrame : public Node {
  public:

@@ -15,16 +15,13 @@
 #include <map>
 
 #include "../common/ladder_dimensions.hpp"
+#include "../common/json_text.hpp"
 #include "ladderflow/plugin.hpp"
 
 namespace ladderflow {
 namespace {
 
-std::string vec(const Eigen::Vector3d& v) {
-  char text[96];
-  std::snprintf(text, sizeof(text), "[%.4f, %.4f, %.4f]", v.x(), v.y(), v.z());
-  return text;
-}
+std::string vec(const Eigen::Vector3d& v) { return json_vector(v, 4); }
 
 class LadderDescription : public Node {
  public:
