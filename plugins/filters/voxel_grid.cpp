@@ -1,5 +1,7 @@
-// filters.voxel_grid: down-sampling (paper 2.2.2) with PCL's VoxelGrid: one
-// point, the centroid, per occupied voxel.
+// filters.voxel_grid: down-sampling (paper 2.2.2): one point, the
+// centroid, per occupied voxel. `method: own` (the default) computes PCL
+// VoxelGrid's voxels in its order several times faster, on the run's
+// workers (common/voxel_downsample.hpp); `method: pcl` is PCL's VoxelGrid.
 //
 //   - id: downsample
 //     type: filters.voxel_grid
@@ -8,7 +10,9 @@
 
 #include <limits>
 
+#include "../common/parallel.hpp"
 #include "../common/pcl_conversions.hpp"
+#include "../common/voxel_downsample.hpp"
 #include "ladderflow/plugin.hpp"
 
 namespace ladderflow {
@@ -17,15 +21,21 @@ namespace {
 class VoxelGrid : public Node {
  public:
   static Contract contract() {
-    Contract c("filters.voxel_grid", "Down-samples a cloud to one centroid per voxel (PCL VoxelGrid).");
+    Contract c("filters.voxel_grid", "Down-samples a cloud to one centroid per voxel (PCL VoxelGrid's voxels).");
     c.input("in", PortType::Cloud, "the cloud");
     c.output("out", PortType::Cloud, "one point per occupied voxel");
     // 1 cm keeps a 25 mm rail at two to three points across at 2 m.
     c.real("leaf_m", 0.01, "voxel edge length").range(0.0005, 10.0).with_unit("m");
+    c.string("method", std::string("own"), "own (PCL's voxels and order, faster; a centroid may differ in its last bit) or pcl (PCL's VoxelGrid)");
     return c;
   }
 
-  void configure(const Params& params) override { leaf_ = static_cast<float>(params.real("leaf_m")); }
+  void configure(const Params& params) override {
+    leaf_ = static_cast<float>(params.real("leaf_m"));
+    const std::string method = params.string("method");
+    if (method != "own" && method != "pcl") throw std::invalid_argument("method must be own or pcl, not '" + method + "'");
+    own_ = method == "own";
+  }
 
   void process(ProcessContext& context) override {
     const auto& cloud = context.input<PointCloud>("in");
@@ -44,6 +54,12 @@ class VoxelGrid : public Node {
     if (cells.prod() > static_cast<double>(std::numeric_limits<std::int32_t>::max()))
       throw std::runtime_error("leaf_m " + std::to_string(leaf_) + " is too small for a cloud spanning " +
                                std::to_string((hi - lo).maxCoeff()) + " m (more than 2^31 voxels)");
+    if (own_) {
+      PointCloud out;
+      out.points = voxel_centroids(cloud.points, leaf_, worker_threads(context));
+      context.output("out", std::move(out));
+      return;
+    }
     pcl::VoxelGrid<pcl::PointXYZ> grid;
     grid.setInputCloud(pcl_bridge::to_pcl(cloud));
     grid.setLeafSize(leaf_, leaf_, leaf_);
@@ -54,6 +70,7 @@ class VoxelGrid : public Node {
 
  private:
   float leaf_ = 0.01f;
+  bool own_ = true;
 };
 
 }  // namespace
