@@ -18,12 +18,13 @@ struct ClusterFilterResult {
   std::vector<int> removed_points;  // indices in the input, ascending
 };
 
-// `remove(cluster, shape)` says whether a cluster goes.
+// `remove(cluster, shape)` says whether a cluster goes. `threads`: the
+// workers the neighbour search may use (the clusters are the same).
 template <class Remove>
-ClusterFilterResult filter_clusters(const PointCloud& cloud, const ClusterTolerance& tolerance, Remove remove) {
+ClusterFilterResult filter_clusters(const PointCloud& cloud, const ClusterTolerance& tolerance, Remove remove, int threads = 1) {
   ClusterFilterResult result;
   std::vector<int> kept;
-  for (const auto& cluster : euclidean_clusters(cloud, tolerance.m, 1, tolerance.per_m)) {
+  for (const auto& cluster : euclidean_clusters(cloud, tolerance.m, 1, tolerance.per_m, Clustering::grid, threads)) {
     const PointShape shape = point_shape(cloud.points, cluster);
     if (remove(cluster, shape)) {
       ++result.removed;

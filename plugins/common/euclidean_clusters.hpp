@@ -11,6 +11,12 @@
 // two points are linked when closer than max(tolerance_m, tolerance_per_m
 // times the nearer one's range): the connected components of a symmetric
 // relation, so the clusters do not depend on the order points are visited.
+//
+// `Clustering::grid`, the default, finds the same neighbour lists from a
+// grid of cells one batch radius wide (common/radius_grid.hpp: FLANN's
+// lists point for point, without the tree), on the run's workers: each
+// point's list is its own, and the components are then walked in index
+// order, so the clusters are the same for any thread count.
 #pragma once
 
 #include <pcl/search/flann_search.h>
@@ -22,7 +28,9 @@
 #include <numeric>
 #include <vector>
 
+#include "parallel.hpp"
 #include "pcl_conversions.hpp"
+#include "radius_grid.hpp"
 
 namespace ladderflow {
 
@@ -32,44 +40,9 @@ namespace detail {
 // ranges)", from neighbour lists found a batch at a time: queries are
 // grouped by the radius they need (within 25%), so near, dense points do
 // not pay for the far ones' wider search.
-inline std::vector<std::vector<int>> batch_clusters(const PointCloud& cloud, double tolerance_m, double tolerance_per_m,
-                                                    int min_size) {
-  const auto pcl_cloud = pcl_bridge::to_pcl(cloud);
-  pcl::search::FlannSearch<pcl::PointXYZ> index(false);
-  index.setInputCloud(pcl_cloud);
-  const auto link_distance = [&](double range) { return std::max(tolerance_m, tolerance_per_m * range); };
-  const std::size_t n = cloud.size();
-  std::vector<double> range(n);
-  for (std::size_t i = 0; i < n; ++i) range[i] = cloud.points[i].cast<double>().norm();
-  std::vector<int> by_radius(n);
-  std::iota(by_radius.begin(), by_radius.end(), 0);
-  if (tolerance_per_m > 0)  // a fixed tolerance is one batch, in any order
-    std::sort(by_radius.begin(), by_radius.end(), [&](int a, int b) { return range[a] < range[b] || (range[a] == range[b] && a < b); });
-  std::vector<std::vector<int>> neighbours(n);
-  for (std::size_t first = 0; first < n;) {
-    const double radius = link_distance(range[by_radius[first]]) * 1.25;
-    std::size_t last = first;
-    while (last < n && link_distance(range[by_radius[last]]) <= radius) ++last;
-    const pcl::Indices queries(by_radius.begin() + static_cast<long>(first), by_radius.begin() + static_cast<long>(last));
-    std::vector<pcl::Indices> found;
-    std::vector<std::vector<float>> squared;
-    // The queries as a cloud of their own: PCL 1.13's FlannSearch sizes its
-    // query matrix by the whole cloud when given indices, and FLANN reads
-    // past it (AddressSanitizer).
-    pcl::PointCloud<pcl::PointXYZ> query_points;
-    query_points.reserve(queries.size());
-    for (int q : queries) query_points.push_back((*pcl_cloud)[q]);
-    index.radiusSearch(query_points, pcl::Indices(), link_distance(range[by_radius[last - 1]]), found, squared);
-    for (std::size_t q = 0; q < queries.size(); ++q) {
-      const int i = queries[q];
-      for (std::size_t k = 0; k < found[q].size(); ++k) {
-        const int j = found[q][k];
-        const double limit = link_distance(std::min(range[i], range[j]));
-        if (j != i && squared[q][k] <= limit * limit) neighbours[i].push_back(j);
-      }
-    }
-    first = last;
-  }
+// Connected components of the neighbour lists, seeds in index order.
+inline std::vector<std::vector<int>> components(const std::vector<std::vector<int>>& neighbours, int min_size) {
+  const std::size_t n = neighbours.size();
   std::vector<char> visited(n, 0);
   std::vector<std::vector<int>> clusters;
   for (std::size_t seed = 0; seed < n; ++seed) {
@@ -85,6 +58,76 @@ inline std::vector<std::vector<int>> batch_clusters(const PointCloud& cloud, dou
     }
   }
   return clusters;
+}
+
+// Calls search(queries, radius) for each batch of points whose link
+// distances are within 25% of each other; it appends each query's
+// neighbours j (j != query, closer than the link distance) to neighbours.
+template <class Search>
+std::vector<std::vector<int>> batched_neighbours(const PointCloud& cloud, double tolerance_m, double tolerance_per_m, Search&& search) {
+  const auto link_distance = [&](double range) { return std::max(tolerance_m, tolerance_per_m * range); };
+  const std::size_t n = cloud.size();
+  std::vector<double> range(n);
+  for (std::size_t i = 0; i < n; ++i) range[i] = cloud.points[i].cast<double>().norm();
+  std::vector<int> by_radius(n);
+  std::iota(by_radius.begin(), by_radius.end(), 0);
+  if (tolerance_per_m > 0)  // a fixed tolerance is one batch, in any order
+    std::sort(by_radius.begin(), by_radius.end(), [&](int a, int b) { return range[a] < range[b] || (range[a] == range[b] && a < b); });
+  std::vector<std::vector<int>> neighbours(n);
+  for (std::size_t first = 0; first < n;) {
+    const double radius = link_distance(range[by_radius[first]]) * 1.25;
+    std::size_t last = first;
+    while (last < n && link_distance(range[by_radius[last]]) <= radius) ++last;
+    const std::vector<int> queries(by_radius.begin() + static_cast<long>(first), by_radius.begin() + static_cast<long>(last));
+    const auto keep = [&](int i, int j, float squared) {
+      const double limit = link_distance(std::min(range[i], range[j]));
+      if (j != i && squared <= limit * limit) neighbours[i].push_back(j);
+    };
+    search(queries, link_distance(range[by_radius[last - 1]]), keep);
+    first = last;
+  }
+  return neighbours;
+}
+
+// Connected components of "closer than link_distance(min of the two
+// ranges)", from neighbour lists found a batch at a time: queries are
+// grouped by the radius they need (within 25%), so near, dense points do
+// not pay for the far ones' wider search.
+inline std::vector<std::vector<int>> batch_clusters(const PointCloud& cloud, double tolerance_m, double tolerance_per_m,
+                                                    int min_size) {
+  const auto pcl_cloud = pcl_bridge::to_pcl(cloud);
+  pcl::search::FlannSearch<pcl::PointXYZ> index(false);
+  index.setInputCloud(pcl_cloud);
+  const auto neighbours = batched_neighbours(cloud, tolerance_m, tolerance_per_m, [&](const std::vector<int>& queries, double radius, auto& keep) {
+    std::vector<pcl::Indices> found;
+    std::vector<std::vector<float>> squared;
+    // The queries as a cloud of their own: PCL 1.13's FlannSearch sizes its
+    // query matrix by the whole cloud when given indices, and FLANN reads
+    // past it (AddressSanitizer).
+    pcl::PointCloud<pcl::PointXYZ> query_points;
+    query_points.reserve(queries.size());
+    for (int q : queries) query_points.push_back((*pcl_cloud)[q]);
+    index.radiusSearch(query_points, pcl::Indices(), radius, found, squared);
+    for (std::size_t q = 0; q < queries.size(); ++q)
+      for (std::size_t k = 0; k < found[q].size(); ++k) keep(queries[q], found[q][k], squared[q][k]);
+  });
+  return components(neighbours, min_size);
+}
+
+// The same lists from a grid one batch radius wide, the queries of a batch
+// on the run's workers (each writes only its own points' lists).
+inline std::vector<std::vector<int>> grid_clusters(const PointCloud& cloud, double tolerance_m, double tolerance_per_m, int min_size,
+                                                   int threads) {
+  const auto neighbours = batched_neighbours(cloud, tolerance_m, tolerance_per_m, [&](const std::vector<int>& queries, double radius, auto& keep) {
+    const RadiusGrid grid(cloud.points, radius);
+    parallel_ranges(queries.size(), threads, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t q = begin; q < end; ++q) {
+        const int i = queries[q];
+        grid.visit_within(cloud.points[i], radius, [&](int j, float squared) { keep(i, j, squared); });
+      }
+    }, 512);
+  });
+  return components(neighbours, min_size);
 }
 
 inline std::vector<std::vector<int>> pcl_clusters(const PointCloud& cloud, double tolerance_m, int min_size) {
@@ -109,15 +152,18 @@ inline std::vector<std::vector<int>> pcl_clusters(const PointCloud& cloud, doubl
 
 }  // namespace detail
 
-enum class Clustering { batch, pcl };
+enum class Clustering { grid, batch, pcl };
 
-// `pcl` is PCL's EuclideanClusterExtraction (fixed tolerance only), kept to
-// check the batch version against (tests/plugin_internals).
+// `batch` asks FLANN's k-d tree for the same lists as `grid`; `pcl` is
+// PCL's EuclideanClusterExtraction (fixed tolerance only). Both are kept to
+// check the grid against (tests/plugin_internals, tests/unit/test_radius_grid.cpp).
 inline std::vector<std::vector<int>> euclidean_clusters(const PointCloud& cloud, double tolerance_m, int min_size = 1,
-                                                        double tolerance_per_m = 0, Clustering how = Clustering::batch) {
+                                                        double tolerance_per_m = 0, Clustering how = Clustering::grid,
+                                                        int threads = 1) {
   if (cloud.size() == 0) return {};
-  auto clusters = how == Clustering::pcl ? detail::pcl_clusters(cloud, tolerance_m, min_size)
-                                         : detail::batch_clusters(cloud, tolerance_m, tolerance_per_m, min_size);
+  auto clusters = how == Clustering::pcl     ? detail::pcl_clusters(cloud, tolerance_m, min_size)
+                  : how == Clustering::batch ? detail::batch_clusters(cloud, tolerance_m, tolerance_per_m, min_size)
+                                             : detail::grid_clusters(cloud, tolerance_m, tolerance_per_m, min_size, threads);
   std::sort(clusters.begin(), clusters.end(), [](const auto& a, const auto& b) {
     return a.size() != b.size() ? a.size() > b.size() : a.front() < b.front();
   });

@@ -12,6 +12,7 @@
 #include <cmath>
 
 #include "../common/cluster_filter.hpp"
+#include "../common/parallel.hpp"
 #include "ladderflow/plugin.hpp"
 
 namespace ladderflow {
@@ -67,7 +68,7 @@ class RemoveLargeClusters : public Node {
       const bool non_planar = thickness > max_thickness;
       const bool large = shape.extent[0] >= min_extent_;
       return non_planar && large && cluster.size() >= 3;
-    });
+    }, worker_threads(context));
     context.output("removed_points", select(cloud, result.removed_points));
     context.output("out", std::move(result.kept));
     context.output("removed", result.removed);

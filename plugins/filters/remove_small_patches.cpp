@@ -8,6 +8,7 @@
 //     type: filters.remove_small_patches
 //     params: {tolerance_m: 0.05, min_extent_m: 1.0}
 #include "../common/cluster_filter.hpp"
+#include "../common/parallel.hpp"
 #include "ladderflow/plugin.hpp"
 
 namespace ladderflow {
@@ -37,7 +38,7 @@ class RemoveSmallPatches : public Node {
     const auto& cloud = context.input<PointCloud>("in");
     auto result = filter_clusters(cloud, tolerance_, [&](const std::vector<int>& cluster, const PointShape& shape) {
       return cluster.size() < min_points_ || shape.extent[0] < min_extent_;
-    });
+    }, worker_threads(context));
     context.output("out", std::move(result.kept));
     context.output("removed", result.removed);
   }

@@ -16,6 +16,10 @@
 // keeps it, and only measures the clusters' thickness without it
 // (`surface` -> filters.remove_large_clusters).
 //
+// The neighbours come from a grid (common/radius_grid.hpp: the same lists
+// as PCL's FlannSearch, several times faster for one radius); `search:
+// flann` keeps the k-d tree. Points are judged on the run's workers.
+//
 //   - id: veil
 //     type: filters.remove_veil_points
 //     params: {radius_m: 0.08, max_cosine: 0.2}
@@ -27,7 +31,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "../common/parallel.hpp"
 #include "../common/pcl_conversions.hpp"
+#include "../common/radius_grid.hpp"
 #include "ladderflow/plugin.hpp"
 
 namespace ladderflow {
@@ -44,6 +50,7 @@ class RemoveVeilPoints : public Node {
     c.real("radius_m", 0.08, "neighbourhood radius").range(1e-3, 10).with_unit("m");
     c.real("max_cosine", 0.2, "a planar neighbourhood is a veil when |cos(normal, line of sight)| is below this").range(0, 1);
     c.integer("min_neighbours", 6, "fewer neighbours: kept (too few to judge)").range(3, 1e6);
+    c.string("search", std::string("grid"), "neighbour search: grid (cells one radius wide) or flann (PCL's FlannSearch); the same neighbours");
     return c;
   }
 
@@ -51,6 +58,9 @@ class RemoveVeilPoints : public Node {
     radius_ = p.real("radius_m");
     max_cosine_ = p.real("max_cosine");
     min_neighbours_ = static_cast<std::size_t>(p.integer("min_neighbours"));
+    const std::string search = p.string("search");
+    if (search != "grid" && search != "flann") throw std::invalid_argument("search must be grid or flann, not '" + search + "'");
+    grid_ = search == "grid";
   }
 
   void process(ProcessContext& context) override {
@@ -59,14 +69,28 @@ class RemoveVeilPoints : public Node {
     std::int64_t removed = 0;
     Indices surface;
     if (cloud.size() >= 3) {
-      const auto pcl_cloud = pcl_bridge::to_pcl(cloud);
-      pcl::search::FlannSearch<pcl::PointXYZ> index;  // one batch: see common/nearest_distances.hpp
-      index.setInputCloud(pcl_cloud);
-      std::vector<pcl::Indices> neighbours;
-      std::vector<std::vector<float>> squared;
-      index.radiusSearch(*pcl_cloud, pcl::Indices(), radius_, neighbours, squared);
+      std::vector<char> veil(cloud.size(), 0);
+      if (grid_) {
+        const RadiusGrid grid(cloud.points, radius_);
+        parallel_ranges(cloud.size(), worker_threads(context), [&](std::size_t begin, std::size_t end) {
+          std::vector<int> near;
+          std::vector<float> squared;
+          for (std::size_t i = begin; i < end; ++i) {
+            grid.within(cloud.points[i], radius_, near, squared);
+            veil[i] = is_veil(cloud, i, near);
+          }
+        });
+      } else {
+        const auto pcl_cloud = pcl_bridge::to_pcl(cloud);
+        pcl::search::FlannSearch<pcl::PointXYZ> index;  // one batch: see common/nearest_distances.hpp
+        index.setInputCloud(pcl_cloud);
+        std::vector<pcl::Indices> neighbours;
+        std::vector<std::vector<float>> squared;
+        index.radiusSearch(*pcl_cloud, pcl::Indices(), radius_, neighbours, squared);
+        for (std::size_t i = 0; i < cloud.size(); ++i) veil[i] = is_veil(cloud, i, neighbours[i]);
+      }
       for (std::size_t i = 0; i < cloud.size(); ++i) {
-        if (is_veil(cloud, i, neighbours[i])) {
+        if (veil[i]) {
           ++removed;
         } else {
           out.points.push_back(cloud.points[i]);
@@ -86,7 +110,8 @@ class RemoveVeilPoints : public Node {
   }
 
  private:
-  bool is_veil(const PointCloud& cloud, std::size_t i, const pcl::Indices& near) const {
+  template <class Neighbours>
+  bool is_veil(const PointCloud& cloud, std::size_t i, const Neighbours& near) const {
     if (near.size() < min_neighbours_) return false;
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
     for (int k : near) mean += cloud.points[k].cast<double>();
@@ -107,6 +132,7 @@ class RemoveVeilPoints : public Node {
 
   double radius_ = 0.08, max_cosine_ = 0.2;
   std::size_t min_neighbours_ = 6;
+  bool grid_ = true;
 };
 
 }  // namespace

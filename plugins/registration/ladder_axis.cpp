@@ -39,6 +39,7 @@
 #include "../common/cluster_tolerance.hpp"
 #include "../common/euclidean_clusters.hpp"
 #include "../common/nearest_distances.hpp"
+#include "../common/parallel.hpp"
 #include "../common/plane_ransac.hpp"
 #include "../common/point_shape.hpp"
 #include "../common/visible_model.hpp"
@@ -168,6 +169,7 @@ class LadderAxis : public Node {
     const double floor_z = context.has_input("floor_z") ? context.input<double>("floor_z") : std::nan("");
     const PointCloud* planar = context.has_input("planar") ? &context.input<PointCloud>("planar") : nullptr;
     const LadderSize size = ladder_size(model.cloud);
+    const int threads = worker_threads(context);
 
     // A ladder seen close up shows only part of its height.
     const double min_height = std::min(min_height_fraction_ * size.height, min_height_m_);
@@ -175,7 +177,7 @@ class LadderAxis : public Node {
     std::vector<std::unique_ptr<PointCloud>> split_sources;  // outlive the uprights that point into them
     for (const PointCloud* source : {&cloud, planar}) {
       if (!source) continue;
-      for (auto& c : euclidean_clusters(*source, tolerance_.m, min_points_, tolerance_.per_m))
+      for (auto& c : euclidean_clusters(*source, tolerance_.m, min_points_, tolerance_.per_m, Clustering::grid, threads))
         if (auto u = upright_cluster(*source, std::move(c), max_lean_); u && u->height() >= min_height)
           uprights.push_back(std::move(*u));
     }
@@ -189,7 +191,7 @@ class LadderAxis : public Node {
     std::vector<Upright> attached;
     if (context.has_input("attached")) {
       const PointCloud& source = context.input<PointCloud>("attached");
-      for (auto& c : euclidean_clusters(source, tolerance_.m, min_points_, tolerance_.per_m))
+      for (auto& c : euclidean_clusters(source, tolerance_.m, min_points_, tolerance_.per_m, Clustering::grid, threads))
         if (auto u = upright_cluster(source, std::move(c), 1.5)) attached.push_back(std::move(*u));  // any direction: its planes are judged
       for (const auto& u : attached) to_split.push_back(&u);
     }
@@ -212,7 +214,7 @@ class LadderAxis : public Node {
         points.swap(rest);
         if (std::abs((*plane)[2]) > std::sin(max_lean_)) continue;  // a ladder's face is upright
         split_sources.push_back(std::make_unique<PointCloud>(std::move(inliers)));
-        for (auto& c : euclidean_clusters(*split_sources.back(), tolerance_.m, min_points_, tolerance_.per_m))
+        for (auto& c : euclidean_clusters(*split_sources.back(), tolerance_.m, min_points_, tolerance_.per_m, Clustering::grid, threads))
           if (auto v = upright_cluster(*split_sources.back(), std::move(c), max_lean_); v && v->height() >= min_height)
             split.push_back(std::move(*v));
       }

@@ -1,0 +1,142 @@
+// All the points of a cloud within a fixed radius of a query, from a grid
+// of cells at least that wide: the points of the 27 cells around the
+// query's. For one radius over a whole cloud this is several times cheaper
+// than a k-d tree (no descent, points of a cell side by side in memory),
+// and it may be asked from several threads at once (it is read-only).
+//
+// The answer is FLANN's (PCL's FlannSearch::radiusSearch, exact search),
+// point for point: the squared distance is summed in float in x, y, z
+// order as FLANN's L2_Simple does, a point is in when it is strictly less
+// than the squared radius (as float, as PCL passes it), and sorted results
+// are by distance then index, as FLANN sorts them. A test checks the lists
+// against FlannSearch (tests/unit/test_radius_grid.cpp).
+#pragma once
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+#include <utility>
+#include <vector>
+
+namespace ladderflow {
+
+class RadiusGrid {
+ public:
+  // `radius_m`: the radius that will be asked for (a larger one is
+  // answered too, from more cells).
+  RadiusGrid(const std::vector<Eigen::Vector3f>& points, double radius_m) {
+    std::vector<std::uint32_t> finite;
+    finite.reserve(points.size());
+    lo_ = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
+    Eigen::Vector3f hi = -lo_;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      if (!points[i].allFinite()) continue;
+      finite.push_back(static_cast<std::uint32_t>(i));
+      lo_ = lo_.cwiseMin(points[i]);
+      hi = hi.cwiseMax(points[i]);
+    }
+    if (finite.empty()) return;
+    // A little wider than the radius: a point within it is then never two
+    // cells away, however the cell index rounds.
+    cell_ = static_cast<float>(radius_m * 1.01 + 1e-6);
+    const auto cells_along = [&](float extent) { return static_cast<double>(std::floor(extent / cell_)) + 1; };
+    // Columns (x, y) are a dense table; a very wide cloud gets wider cells.
+    while (cells_along(hi.x() - lo_.x()) * cells_along(hi.y() - lo_.y()) > 4e6) cell_ *= 2;
+    nx_ = static_cast<int>(cells_along(hi.x() - lo_.x()));
+    ny_ = static_cast<int>(cells_along(hi.y() - lo_.y()));
+    const std::size_t columns = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
+    std::vector<std::uint32_t> column(finite.size());
+    start_.assign(columns + 1, 0);
+    for (std::size_t k = 0; k < finite.size(); ++k) {
+      const Eigen::Vector3f& p = points[finite[k]];
+      column[k] = static_cast<std::uint32_t>(column_of(cell(p.x(), lo_.x(), nx_), cell(p.y(), lo_.y(), ny_)));
+      ++start_[column[k] + 1];
+    }
+    std::partial_sum(start_.begin(), start_.end(), start_.begin());
+    // Counting sort by column (index order kept), then each column by height.
+    std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
+    index_.resize(finite.size());
+    for (std::size_t k = 0; k < finite.size(); ++k) index_[fill[column[k]]++] = finite[k];
+    std::vector<std::pair<int, std::uint32_t>> by_height;
+    for (std::size_t c = 0; c < columns; ++c) {
+      if (start_[c + 1] - start_[c] < 2) continue;
+      by_height.clear();
+      for (std::uint32_t k = start_[c]; k < start_[c + 1]; ++k) by_height.emplace_back(z_cell(points[index_[k]].z()), index_[k]);
+      std::sort(by_height.begin(), by_height.end());
+      for (std::uint32_t k = start_[c]; k < start_[c + 1]; ++k) index_[k] = by_height[k - start_[c]].second;
+    }
+    x_.resize(index_.size()), y_.resize(index_.size()), z_.resize(index_.size()), zc_.resize(index_.size());
+    for (std::size_t k = 0; k < index_.size(); ++k) {
+      const Eigen::Vector3f& p = points[index_[k]];
+      x_[k] = p.x(), y_[k] = p.y(), z_[k] = p.z(), zc_[k] = z_cell(p.z());
+    }
+  }
+
+  // visit(index, squared distance) for every point with a squared distance
+  // to `q` below `radius_m` squared (as float), in no particular order.
+  template <class Visit>
+  void visit_within(const Eigen::Vector3f& q, double radius_m, Visit&& visit) const {
+    if (index_.empty() || !q.allFinite()) return;
+    const float limit = static_cast<float>(radius_m * radius_m);
+    // Cells within reach: one each way for the radius the grid was made for.
+    const int reach = radius_m * 1.01 <= cell_ ? 1 : static_cast<int>(std::ceil(radius_m * 1.01 / cell_));
+    const int cx = cell(q.x(), lo_.x(), nx_ + reach), cy = cell(q.y(), lo_.y(), ny_ + reach);
+    const int cz = z_cell(q.z());
+    for (int x = std::max(0, cx - reach); x <= std::min(nx_ - 1, cx + reach); ++x)
+      for (int y = std::max(0, cy - reach); y <= std::min(ny_ - 1, cy + reach); ++y) {
+        const std::size_t c = column_of(x, y);
+        const int* first = zc_.data() + start_[c];
+        const int* last = zc_.data() + start_[c + 1];
+        for (const int* it = std::lower_bound(first, last, cz - reach); it != last && *it <= cz + reach; ++it) {
+          const std::size_t k = static_cast<std::size_t>(it - zc_.data());
+          // FLANN's L2_Simple: float, summed x, y, z from zero.
+          float d = 0;
+          const float dx = q.x() - x_[k], dy = q.y() - y_[k], dz = q.z() - z_[k];
+          d += dx * dx;
+          d += dy * dy;
+          d += dz * dz;
+          if (d < limit) visit(static_cast<int>(index_[k]), d);
+        }
+      }
+  }
+
+  // The neighbours of `q` within `radius_m`, sorted as FLANN sorts them
+  // (by squared distance, then index).
+  void within(const Eigen::Vector3f& q, double radius_m, std::vector<int>& indices, std::vector<float>& squared) const {
+    scratch_.clear();
+    visit_within(q, radius_m, [&](int i, float d) { scratch_.emplace_back(d, i); });
+    std::sort(scratch_.begin(), scratch_.end());
+    indices.resize(scratch_.size());
+    squared.resize(scratch_.size());
+    for (std::size_t k = 0; k < scratch_.size(); ++k) squared[k] = scratch_[k].first, indices[k] = scratch_[k].second;
+  }
+
+ private:
+  // Clamped far outside the table (the int must not overflow): a query
+  // there finds no column in reach.
+  int cell(float v, float lo, int count) const {
+    const float c = std::floor((v - lo) / cell_);
+    return static_cast<int>(std::clamp(c, -1.0f - static_cast<float>(count), 2.0f * static_cast<float>(count)));
+  }
+  int z_cell(float z) const {
+    const float c = std::floor((z - lo_.z()) / cell_);
+    return static_cast<int>(std::clamp(c, -1.0e9f, 1.0e9f));
+  }
+  std::size_t column_of(int x, int y) const { return static_cast<std::size_t>(x) * static_cast<std::size_t>(ny_) + static_cast<std::size_t>(y); }
+
+  Eigen::Vector3f lo_ = Eigen::Vector3f::Zero();
+  float cell_ = 1;
+  int nx_ = 0, ny_ = 0;
+  std::vector<std::uint32_t> start_, index_;
+  std::vector<float> x_, y_, z_;
+  std::vector<int> zc_;
+  // Per thread: within() is then safe to call from several at once.
+  static thread_local std::vector<std::pair<float, int>> scratch_;
+};
+
+inline thread_local std::vector<std::pair<float, int>> RadiusGrid::scratch_;
+
+}  // namespace ladderflow
