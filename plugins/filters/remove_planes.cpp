@@ -23,6 +23,7 @@
 #include <optional>
 
 #include "../common/cloud_ops.hpp"
+#include "../common/parallel.hpp"
 #include "../common/pcl_conversions.hpp"
 #include "../common/plane_ransac.hpp"
 #include "../common/seeded_order.hpp"
@@ -120,21 +121,24 @@ class RemovePlanes : public Node {
     // One seeded order for every fit: what is left of it is still a
     // random order of what is left.
     const std::vector<int> order = seeded_permutation(cloud.size(), seed_ + 1);
+    std::size_t left = cloud.size();  // neither removed nor set aside
+    const int threads = worker_threads(context);
     for (std::int64_t fit = 0; fit < max_planes_; ++fit) {
       // Candidates: not removed, not on a small plane already seen.
-      std::vector<int> remaining;
-      for (int i : order)
-        if (!removed[i] && !set_aside[i]) remaining.push_back(i);
-      if (static_cast<std::int64_t>(remaining.size()) < min_inliers_) break;
-      // The remaining points are in seeded random order: a prefix is a
-      // seeded random sample. The plane comes from the sample, its inliers
-      // from all remaining points.
-      const std::size_t fit_count =
-          max_fit_points_ ? std::min(max_fit_points_, remaining.size()) : remaining.size();
-      const auto plane = fit_plane(cloud, remaining, fit_count, distance, seed_ + 2 + static_cast<std::uint64_t>(fit));
+      if (static_cast<std::int64_t>(left) < min_inliers_) break;
+      // The remaining points in seeded random order: a prefix is a seeded
+      // random sample. The plane comes from the sample, its inliers from
+      // all remaining points.
+      const std::size_t fit_count = max_fit_points_ ? std::min(max_fit_points_, left) : left;
+      std::vector<int> sample;
+      sample.reserve(fit_count);
+      for (std::size_t k = 0; k < order.size() && sample.size() < fit_count; ++k)
+        if (!removed[order[k]] && !set_aside[order[k]]) sample.push_back(order[k]);
+      const auto plane = fit_plane(cloud, sample, fit_count, distance, seed_ + 2 + static_cast<std::uint64_t>(fit));
       if (!plane) break;
-      const std::vector<int> inliers = within(*plane, remaining, remaining.size(), distance);
+      const std::vector<int> inliers = remaining_within(cloud, *plane, removed, set_aside, distance, threads);
       if (static_cast<std::int64_t>(inliers.size()) < min_inliers_) break;
+      left -= inliers.size();
       const Eigen::Vector3d normal = plane->head<3>();
       const Coverage coverage = covered_area(cloud, inliers, normal);
       const bool large = coverage.area >= min_area_ ||
@@ -209,33 +213,105 @@ class RemovePlanes : public Node {
     double rectangle = 0;  // of the inliers' bounding rectangle, in their principal axes
   };
 
+  // The remaining points within `distance` of the plane, in index order,
+  // tested on the run's workers (each part in order, parts in order).
+  static std::vector<int> remaining_within(const PointCloud& cloud, const Eigen::Vector4d& plane, const std::vector<char>& removed,
+                                           const std::vector<char>& set_aside, double distance, int threads) {
+    const std::size_t n = cloud.size();
+    const std::size_t parts = static_cast<std::size_t>(std::max(1, threads));
+    std::vector<std::vector<int>> found(parts);
+    parallel_tasks(parts, threads, [&](std::size_t part) {
+      for (std::size_t i = n * part / parts; i < n * (part + 1) / parts; ++i)
+        if (!removed[i] && !set_aside[i] && std::abs(plane.head<3>().dot(cloud.points[i].cast<double>()) + plane[3]) <= distance)
+          found[part].push_back(static_cast<int>(i));
+    });
+    std::vector<int> inliers = std::move(found[0]);
+    for (std::size_t part = 1; part < parts; ++part) inliers.insert(inliers.end(), found[part].begin(), found[part].end());
+    return inliers;
+  }
+
   Coverage covered_area(const PointCloud& cloud, const std::vector<int>& indices, const Eigen::Vector3d& normal) const {
     const Eigen::Vector3d u = normal.unitOrthogonal(), v = normal.cross(u);
     std::vector<Eigen::Vector2d> flat;
     flat.reserve(indices.size());
-    std::vector<std::pair<long, long>> cells;  // sorted and made unique below: a std::set costs a node per point
+    std::vector<std::pair<long, long>> cells;
     cells.reserve(indices.size());
+    long lo_u = std::numeric_limits<long>::max(), hi_u = std::numeric_limits<long>::min(), lo_v = lo_u, hi_v = hi_u;
     for (int i : indices) {
       const Eigen::Vector3d p = cloud.points[i].cast<double>();
       flat.emplace_back(p.dot(u), p.dot(v));
       cells.emplace_back(static_cast<long>(std::floor(flat.back().x() / cell_)), static_cast<long>(std::floor(flat.back().y() / cell_)));
+      lo_u = std::min(lo_u, cells.back().first), hi_u = std::max(hi_u, cells.back().first);
+      lo_v = std::min(lo_v, cells.back().second), hi_v = std::max(hi_v, cells.back().second);
+    }
+    return {static_cast<double>(distinct_cells(cells, lo_u, hi_u, lo_v, hi_v)) * cell_ * cell_, smallest_rectangle(flat)};
+  }
+
+  // Occupied cells: a table over their bounding range when it is small
+  // enough (a sort costs far more), else sorted and made unique (a
+  // std::set costs a node per point).
+  static std::size_t distinct_cells(std::vector<std::pair<long, long>>& cells, long lo_u, long hi_u, long lo_v, long hi_v) {
+    if (cells.empty()) return 0;
+    const double span = (static_cast<double>(hi_u) - lo_u + 1) * (static_cast<double>(hi_v) - lo_v + 1);
+    if (span <= 3.3e7) {
+      const std::size_t width = static_cast<std::size_t>(hi_v - lo_v + 1);
+      std::vector<char> seen(static_cast<std::size_t>(span), 0);
+      std::size_t count = 0;
+      for (const auto& c : cells) {
+        char& s = seen[static_cast<std::size_t>(c.first - lo_u) * width + static_cast<std::size_t>(c.second - lo_v)];
+        count += !s;
+        s = 1;
+      }
+      return count;
     }
     std::sort(cells.begin(), cells.end());
-    cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
-    // The smallest bounding rectangle over orientations 2 deg apart: a
-    // square floor patch must not look half empty because it is seen
-    // askew (principal axes of a square are arbitrary).
+    return static_cast<std::size_t>(std::unique(cells.begin(), cells.end()) - cells.begin());
+  }
+
+  // The smallest bounding rectangle over orientations 2 deg apart: a
+  // square floor patch must not look half empty because it is seen
+  // askew (principal axes of a square are arbitrary). The extremes along
+  // any direction lie on the points' convex hull, so the points well
+  // inside the octagon of their extremes along eight directions are left
+  // out first: the same extremes, from the same arithmetic, at a fraction
+  // of the cost on a floor of a hundred thousand points.
+  double smallest_rectangle(const std::vector<Eigen::Vector2d>& flat) const {
+    std::vector<Eigen::Vector2d> octagon;
+    if (!flat.empty()) {
+      for (int k = 0; k < 8; ++k) {
+        const Eigen::Vector2d d(std::cos(k * M_PI / 4), std::sin(k * M_PI / 4));
+        std::size_t best = 0;
+        for (std::size_t i = 1; i < flat.size(); ++i)
+          if (d.dot(flat[i]) > d.dot(flat[best])) best = i;
+        if (octagon.empty() || flat[best] != octagon.back()) octagon.push_back(flat[best]);
+      }
+      while (octagon.size() > 1 && octagon.front() == octagon.back()) octagon.pop_back();
+    }
+    std::vector<Eigen::Vector2d> outline;
+    if (octagon.size() >= 3) {
+      // Inside by a micrometre: far more than rounding can move a projection.
+      const auto inside = [&](const Eigen::Vector2d& q) {
+        for (std::size_t e = 0; e < octagon.size(); ++e) {
+          const Eigen::Vector2d a = octagon[e], edge = octagon[(e + 1) % octagon.size()] - a, w = q - a;
+          if (edge.x() * w.y() - edge.y() * w.x() <= 1e-6 * edge.norm()) return false;
+        }
+        return true;
+      };
+      for (const auto& q : flat)
+        if (!inside(q)) outline.push_back(q);
+    }
+    const std::vector<Eigen::Vector2d>& points = octagon.size() >= 3 ? outline : flat;
     double rectangle = 1e300;
     for (int step = 0; step < 45; ++step) {
       const double a = step * M_PI / 90.0, c = std::cos(a), s = std::sin(a);
       double lo_u = 1e300, hi_u = -1e300, lo_v = 1e300, hi_v = -1e300;
-      for (const auto& q : flat) {
+      for (const auto& q : points) {
         const double pu = c * q.x() + s * q.y(), pv = -s * q.x() + c * q.y();
         lo_u = std::min(lo_u, pu), hi_u = std::max(hi_u, pu), lo_v = std::min(lo_v, pv), hi_v = std::max(hi_v, pv);
       }
       rectangle = std::min(rectangle, (hi_u - lo_u + cell_) * (hi_v - lo_v + cell_));
     }
-    return {static_cast<double>(cells.size()) * cell_ * cell_, rectangle};
+    return rectangle;
   }
 
   double distance_ = 0.02, min_area_ = 1.5, min_dense_area_ = 0.3, min_fill_ = 0.5, cell_ = 0.02;
