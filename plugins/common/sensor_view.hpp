@@ -14,8 +14,11 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <vector>
+
+#include "parallel.hpp"
 
 namespace ladderflow {
 
@@ -26,8 +29,11 @@ class SensorView {
   // Only returns within `cone_rad` of `centre`'s direction are kept (the
   // region a check looks at); every return when `centre` is zero. The
   // field of view is read from all of them.
+  // The cells of the returns are found on `threads` workers (the
+  // bearing and elevation of every return is most of the cost); the
+  // nearest range of each cell is then taken in index order.
   SensorView(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3f& centre, double cone_rad,
-             double cell_rad = 0.25 * M_PI / 180, double line_gap_rad = 4 * M_PI / 180)
+             double cell_rad = 0.25 * M_PI / 180, double line_gap_rad = 4 * M_PI / 180, int threads = 1)
       : cell_(cell_rad),
         gap_cells_(static_cast<int>(std::ceil(line_gap_rad / cell_rad))),
         azimuths_(static_cast<int>(std::ceil(2 * M_PI / cell_rad))),
@@ -37,17 +43,25 @@ class SensorView {
     const bool everywhere = centre.norm() < 1e-6f || cone_rad >= M_PI;
     const Eigen::Vector3f axis = everywhere ? Eigen::Vector3f::UnitX() : centre.normalized();
     const float cos_cone = static_cast<float>(std::cos(std::min(cone_rad, M_PI)));
-    std::vector<int> rows;
-    rows.reserve(points.size());
+    constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+    std::vector<std::uint32_t> cell_of(points.size(), none);
+    std::vector<int> rows((points.size() + 7) / 8, -1);
+    parallel_ranges(points.size(), threads, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) {
+        const Eigen::Vector3f& p = points[i];
+        const float range = p.norm();
+        if (!(range > 1e-6f) || !std::isfinite(range)) continue;
+        if (i % 8 == 0) rows[i / 8] = elevation_cell(p);  // a sample is enough for the field of view
+        if (!everywhere && p.dot(axis) < cos_cone * range) continue;
+        cell_of[i] = static_cast<std::uint32_t>(index(azimuth_cell(p), elevation_cell(p)));
+      }
+    });
     for (std::size_t i = 0; i < points.size(); ++i) {
-      const Eigen::Vector3f& p = points[i];
-      const float range = p.norm();
-      if (!(range > 1e-6f) || !std::isfinite(range)) continue;
-      if (i % 8 == 0) rows.push_back(elevation_cell(p));  // a sample is enough for the field of view
-      if (!everywhere && p.dot(axis) < cos_cone * range) continue;
-      float& cell = nearest_[index(azimuth_cell(p), elevation_cell(p))];
-      cell = std::min(cell, range);
+      if (cell_of[i] == none) continue;
+      float& cell = nearest_[cell_of[i]];
+      cell = std::min(cell, points[i].norm());
     }
+    rows.erase(std::remove(rows.begin(), rows.end(), -1), rows.end());
     // The field of view: the elevations of all but the outermost 0.1% of returns (of every eighth).
     if (!rows.empty()) {
       const std::size_t k = rows.size() / 1000;

@@ -22,6 +22,7 @@
 
 #include "../common/gravity_estimate.hpp"
 #include "../common/json_text.hpp"
+#include "../common/parallel.hpp"
 #include "ladderflow/plugin.hpp"
 
 namespace ladderflow {
@@ -101,10 +102,13 @@ class GravityFrame : public Node {
     sensor.matrix.topLeftCorner<3, 3>() = R.transpose();
     const Eigen::Matrix3f Rf = R.cast<float>();
     PointCloud out;
-    out.points.reserve(cloud.size());
-    for (const auto& p : cloud.points) out.points.push_back(Rf * p);
-    if (cloud.has_normals())
-      for (const auto& n : cloud.normals) out.normals.push_back(Rf * n);
+    out.points.resize(cloud.size());
+    if (cloud.has_normals()) out.normals.resize(cloud.size());
+    parallel_ranges(cloud.size(), worker_threads(context), [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) out.points[i] = Rf * cloud.points[i];
+      if (cloud.has_normals())
+        for (std::size_t i = begin; i < end; ++i) out.normals[i] = Rf * cloud.normals[i];
+    });
 
     const double tilt = std::acos(std::clamp(estimate.up.z(), -1.0, 1.0)) * 180 / M_PI;
     char line[200];

@@ -31,6 +31,7 @@
 #include "../common/depth_buffer.hpp"
 #include "../common/ladder_dimensions.hpp"
 #include "../common/nearest_distances.hpp"
+#include "../common/parallel.hpp"
 #include "../common/pcl_conversions.hpp"
 #include "../common/sensor_view.hpp"
 #include "../common/visible_model.hpp"
@@ -151,7 +152,8 @@ class ModelCoverage : public Node {
       const Eigen::Vector3f middle = (pose * Eigen::Vector4d(0, 0, 0.5 * (dims.bottom_z + dims.top_z), 1)).head<3>().cast<float>();
       const double reach = 0.5 * std::hypot(dims.top_z - dims.bottom_z, 2 * dims.rail_x) + 0.5;
       const double cone = middle.norm() > reach ? std::asin(reach / middle.norm()) + 0.05 : M_PI;
-      view = std::make_unique<SensorView>(context.input<PointCloud>("view").points, to_sensor_frame * middle, cone);
+      view = std::make_unique<SensorView>(context.input<PointCloud>("view").points, to_sensor_frame * middle, cone,
+                                          0.25 * M_PI / 180, 4 * M_PI / 180, worker_threads(context));
     }
     // The widest confirmation distance at this pose: hole samples keep clear of the model by more.
     double widest = inlier_;
@@ -191,9 +193,21 @@ class ModelCoverage : public Node {
       double best_other = -1e9, closest = 1e9;
       int best_k = 0;
       std::string fits = "\"fit\": " + fixed(fit);
+      // The six other poses are judged at once, on the run's workers.
+      const double offsets[] = {-0.10, -0.05, 0.05, 0.10};
+      std::vector<Eigen::Matrix4d> others{shifted(pose, -dims.pitch), shifted(pose, dims.pitch)};
+      for (double dx : offsets) {
+        Eigen::Matrix4d side = pose;
+        side.topRightCorner<3, 1>() += dx * pose.block<3, 1>(0, 0);
+        others.push_back(side);
+      }
+      std::vector<double> other_fit(others.size());
+      parallel_tasks(others.size(), worker_threads(context), [&](std::size_t k) {
+        const Judgement s = judge(model, others[k], nearest, sight, holes, ends);
+        other_fit[k] = s.expected >= min_visible_ ? s.coverage() - s.occupancy(min_hole_samples_) - s.end_fill(min_end_samples_) : -1;
+      });
       for (int k : {-1, 1}) {
-        const Judgement s = judge(model, shifted(pose, k * dims.pitch), nearest, sight, holes, ends);
-        const double f = s.expected >= min_visible_ ? s.coverage() - s.occupancy(min_hole_samples_) - s.end_fill(min_end_samples_) : -1;
+        const double f = other_fit[k < 0 ? 0 : 1];
         fits += std::string(", \"fit_") + (k < 0 ? "down" : "up") + "\": " + fixed(f);
         if (f > best_other) best_other = f, best_k = k;
         closest = std::min(closest, std::abs(f - fit));
@@ -202,12 +216,9 @@ class ModelCoverage : public Node {
       // wherever the model slides along them; only the rails pin it, and a
       // pose that fits better a few centimetres to the side is not settled.
       double best_side = -1e9, best_offset = 0;
-      for (double dx : {-0.10, -0.05, 0.05, 0.10}) {
-        Eigen::Matrix4d side = pose;
-        side.topRightCorner<3, 1>() += dx * pose.block<3, 1>(0, 0);
-        const Judgement s = judge(model, side, nearest, sight, holes, ends);
-        const double f = s.expected >= min_visible_ ? s.coverage() - s.occupancy(min_hole_samples_) - s.end_fill(min_end_samples_) : -1;
-        if (f > best_side) best_side = f, best_offset = dx;
+      for (std::size_t k = 0; k < 4; ++k) {
+        const double f = other_fit[2 + k];
+        if (f > best_side) best_side = f, best_offset = offsets[k];
       }
       fits += ", \"fit_side\": " + fixed(best_side);
       const double floor_z = context.has_input("floor_z") ? context.input<double>("floor_z") : std::nan("");
