@@ -28,6 +28,7 @@ add_executable(ladderflow_tests
   unit/test_filter_plugins.cpp
   unit/test_feature_plugins.cpp
   unit/test_ladder_plugins.cpp
+  unit/test_speed_plugins.cpp
   simulation/test_simulation.cpp
   simulation/test_sensor_attitudes.cpp
   simulation/test_simulation_cli.cpp
@@ -60,3 +61,10 @@ target_include_directories(ladderflow_plugin_internal_tests PRIVATE ${PCL_INCLUD
 target_compile_definitions(ladderflow_plugin_internal_tests PRIVATE ${PCL_DEFINITIONS})
 target_link_libraries(ladderflow_plugin_internal_tests PRIVATE ladderflow_framework ${PCL_LIBRARIES} GTest::gtest_main)
 gtest_discover_tests(ladderflow_plugin_internal_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+
+# issue #10's faster building blocks against the PCL routines they replace.
+add_executable(ladderflow_speed_internal_tests unit/test_radius_grid.cpp)
+target_include_directories(ladderflow_speed_internal_tests PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(ladderflow_speed_internal_tests PRIVATE ${PCL_DEFINITIONS})
+target_link_libraries(ladderflow_speed_internal_tests PRIVATE ladderflow_framework ${PCL_LIBRARIES} pcl_filters GTest::gtest_main)
+gtest_discover_tests(ladderflow_speed_internal_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)

@@ -1,0 +1,126 @@
+// The faster building blocks of issue #10 against the PCL routines they
+// replace, which stay selectable: the radius grid against FlannSearch, the
+// grid clustering against FLANN's and PCL's, the voxel centroids against
+// VoxelGrid, bit for bit; and each gives the same answer on any number of
+// workers. This target sees PCL, as a plugin does.
+#include <gtest/gtest.h>
+
+#include <pcl/filters/voxel_grid.h>
+
+#include <random>
+
+#include "../../plugins/common/euclidean_clusters.hpp"
+#include "../../plugins/common/pcl_conversions.hpp"
+#include "../../plugins/common/radius_grid.hpp"
+#include "../../plugins/common/sensor_view.hpp"
+#include "../../plugins/common/voxel_downsample.hpp"
+
+using namespace ladderflow;
+
+namespace {
+
+// Blobs, a dense wall and a floor, in the range of a scan: dense and
+// sparse parts, duplicates, points on cell borders.
+PointCloud mixed_scene(std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<float> where(-4.f, 4.f), unit(0.f, 1.f);
+  std::normal_distribution<float> spread(0.f, 0.06f);
+  PointCloud cloud;
+  for (int b = 0; b < 30; ++b) {
+    const Eigen::Vector3f centre(where(rng) + 5.f, where(rng), 0.5f * where(rng));
+    for (int i = 0; i < 200; ++i) cloud.points.push_back(centre + Eigen::Vector3f(spread(rng), spread(rng), spread(rng)));
+  }
+  for (int i = 0; i < 6000; ++i) cloud.points.emplace_back(7.f, 6.f * unit(rng) - 3.f, 3.f * unit(rng) - 1.f);
+  for (int i = 0; i < 6000; ++i) cloud.points.emplace_back(8.f * unit(rng), 8.f * unit(rng) - 4.f, -1.2f);
+  for (int i = 0; i < 50; ++i) cloud.points.push_back(cloud.points[static_cast<std::size_t>(i) * 37]);  // duplicates
+  for (int i = -20; i <= 20; ++i) cloud.points.emplace_back(0.08f * i, 0.08f * i, 0.f);               // on cell borders
+  return cloud;
+}
+
+}  // namespace
+
+TEST(RadiusGrid, ListsAreThoseOfFlannSearchInTheSameOrder) {
+  const PointCloud cloud = mixed_scene(3);
+  const auto pcl_cloud = pcl_bridge::to_pcl(cloud);
+  pcl::search::FlannSearch<pcl::PointXYZ> index;  // sorted, as remove_veil_points asks it
+  index.setInputCloud(pcl_cloud);
+  for (double radius : {0.03, 0.08, 0.2}) {
+    const RadiusGrid grid(cloud.points, radius);
+    std::vector<pcl::Indices> flann;
+    std::vector<std::vector<float>> flann_squared;
+    index.radiusSearch(*pcl_cloud, pcl::Indices(), radius, flann, flann_squared);
+    std::vector<int> near;
+    std::vector<float> squared;
+    std::size_t total = 0;
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      grid.within(cloud.points[i], radius, near, squared);
+      ASSERT_EQ(near, std::vector<int>(flann[i].begin(), flann[i].end())) << "radius " << radius << " point " << i;
+      ASSERT_EQ(squared, flann_squared[i]) << "radius " << radius << " point " << i;
+      total += near.size();
+    }
+    EXPECT_GT(total, 2 * cloud.size()) << "radius " << radius;  // more than the points themselves
+  }
+  // A query outside the cloud, and a grid asked for a wider radius than it was made for.
+  const RadiusGrid grid(cloud.points, 0.05);
+  std::vector<int> near;
+  std::vector<float> squared;
+  grid.within(Eigen::Vector3f(100, 100, 100), 0.05, near, squared);
+  EXPECT_TRUE(near.empty());
+  grid.within(cloud.points[0], 0.3, near, squared);
+  std::vector<pcl::Indices> wide;
+  std::vector<std::vector<float>> wide_squared;
+  pcl::PointCloud<pcl::PointXYZ> query;
+  query.push_back((*pcl_cloud)[0]);
+  index.radiusSearch(query, pcl::Indices(), 0.3, wide, wide_squared);
+  EXPECT_EQ(near, std::vector<int>(wide[0].begin(), wide[0].end()));
+}
+
+TEST(EuclideanClusters, GridClustersAreFlannsAndPclsOnAnyNumberOfWorkers) {
+  const PointCloud cloud = mixed_scene(5);
+  for (double tolerance : {0.03, 0.05, 0.12}) {
+    const auto grid = euclidean_clusters(cloud, tolerance, 3);
+    EXPECT_EQ(grid, euclidean_clusters(cloud, tolerance, 3, 0, Clustering::pcl)) << "tolerance " << tolerance;
+    EXPECT_EQ(grid, euclidean_clusters(cloud, tolerance, 3, 0, Clustering::grid, 3)) << "tolerance " << tolerance;
+    // With range: the batches of growing radius.
+    const auto ranged = euclidean_clusters(cloud, tolerance, 3, 0.02);
+    EXPECT_EQ(ranged, euclidean_clusters(cloud, tolerance, 3, 0.02, Clustering::batch)) << "tolerance " << tolerance;
+    EXPECT_EQ(ranged, euclidean_clusters(cloud, tolerance, 3, 0.02, Clustering::grid, 2)) << "tolerance " << tolerance;
+    EXPECT_GT(ranged.size(), 3u);
+  }
+}
+
+TEST(VoxelCentroids, AreThoseOfPclVoxelGridBitForBit) {
+  const PointCloud cloud = mixed_scene(7);
+  for (float leaf : {0.01f, 0.03f, 0.1f}) {
+    pcl::VoxelGrid<pcl::PointXYZ> filter;
+    filter.setInputCloud(pcl_bridge::to_pcl(cloud));
+    filter.setLeafSize(leaf, leaf, leaf);
+    pcl::PointCloud<pcl::PointXYZ> expected;
+    filter.filter(expected);
+    for (int threads : {1, 2, 3}) {
+      const auto own = voxel_centroids(cloud.points, leaf, threads);
+      ASSERT_EQ(own.size(), expected.size()) << "leaf " << leaf;
+      for (std::size_t i = 0; i < own.size(); ++i)
+        ASSERT_EQ(own[i], expected[i].getVector3fMap()) << "leaf " << leaf << " voxel " << i << " threads " << threads;
+    }
+  }
+  EXPECT_TRUE(voxel_centroids({}, 0.1f).empty());
+}
+
+TEST(SensorView, IsTheSameOnAnyNumberOfWorkers) {
+  const PointCloud cloud = mixed_scene(11);
+  const SensorView one(cloud.points, Eigen::Vector3f::Zero(), M_PI);
+  const SensorView two(cloud.points, Eigen::Vector3f::Zero(), M_PI, 0.25 * M_PI / 180, 4 * M_PI / 180, 2);
+  const SensorView cone(cloud.points, Eigen::Vector3f(6, 0, 0), 0.3, 0.25 * M_PI / 180, 4 * M_PI / 180, 3);
+  const SensorView cone_one(cloud.points, Eigen::Vector3f(6, 0, 0), 0.3);
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<float> where(-8.f, 8.f);
+  int hidden = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const Eigen::Vector3f p(where(rng), where(rng), 0.3f * where(rng));
+    EXPECT_EQ(one.sight(p, 0.03, 0.25), two.sight(p, 0.03, 0.25));
+    EXPECT_EQ(cone.sight(p, 0.03, 0.25), cone_one.sight(p, 0.03, 0.25));
+    hidden += one.sight(p, 0.03, 0.25) == SensorView::Sight::Hidden;
+  }
+  EXPECT_GT(hidden, 50);
+}
