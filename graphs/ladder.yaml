@@ -19,6 +19,7 @@ params:
   model: {default: "${graph_dir}/../data/models/ladder.stl", doc: "the ladder model (STL, PLY, OBJ or PCD), model frame"}
   seed: {default: 1, doc: seed of every random stage}
   min_coverage: {default: 0.5, doc: share of the visible model the scan must confirm}
+  refine_distances_m: {default: [0.08, 0.04, 0.02], doc: "the fine ICP's correspondence distance at each stage, largest first"}
   gravity: {default: auto, doc: "gravity in the sensor frame, [x, y, z] (an IMU, a TF tree; only the direction counts), or auto: estimated from the scan"}
 
 nodes:
@@ -82,7 +83,7 @@ nodes:
     type: geometry.select_pose
   - id: refine
     type: registration.icp_cloud
-    params: {distances_m: [0.08, 0.04, 0.02], iterations: 5, max_source_points: 1000}
+    params: {distances_m: "${refine_distances_m}", iterations: 5, max_source_points: 1000}
   - id: describe                 # rungs, pitch, width, lean, foot, face normal: for the climbing planner
     type: geometry.ladder_description
   - id: verify
@@ -135,8 +136,18 @@ edges:
   - to_sensor.pose -> describe.pose
   - level.level_from_sensor -> describe.level_from_sensor
   # The feedback edges: pass 2's box and starting pose come from pass 1.
-  - {from: refine.pose, to: roi.pose, feedback: true, initial: null}
-  - {from: refine.pose, to: start.preferred, feedback: true, initial: null}
+  # Over a sequence of scans (ladderflow track), a confirmed pose is also
+  # the next scan's first-pass box and start (next_scan_if).
+  - {from: refine.pose, to: roi.pose, feedback: true, initial: null, next_scan_if: verify.found}
+  - {from: refine.pose, to: start.preferred, feedback: true, initial: null, next_scan_if: verify.found}
+
+# A scan with a prior from the last one: one fine pass at the prior, and
+# the global search (the candidate filters and the hypotheses) does not
+# run. When verify does not confirm it, the scan is detected from scratch.
+tracking:
+  passes: 1
+  params: {refine_distances_m: [0.25, 0.1, 0.04, 0.02]}   # the sensor moved since the last scan: a wider first step
+  skip: [veil, nonplanar, patches, noise, planar_downsample, hypotheses, rough_to_sensor]
 
 outputs:
   pose: to_sensor.pose

@@ -22,6 +22,9 @@ add_executable(ladderflow_tests
   unit/test_graph_input_limits.cpp
   unit/test_plugin_trust.cpp
   unit/test_hostile_inputs.cpp
+  unit/test_session.cpp
+  unit/test_eval_runs.cpp
+  unit/test_track.cpp
   # PCL-free, checked against what PCL reads (through io.read_cloud).
   ${PROJECT_SOURCE_DIR}/plugins/io/ply_file.cpp
   unit/test_geometry_plugins.cpp
@@ -34,8 +37,8 @@ add_executable(ladderflow_tests
   simulation/test_simulation_cli.cpp
   graphs/test_ladder_graphs.cpp
   graphs/test_ladder_attitudes.cpp)
-target_link_libraries(ladderflow_tests PRIVATE ladderflow_framework ladderflow_simulation ladderflow_evaluation
-  GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(ladderflow_tests PRIVATE ladderflow_session ladderflow_framework ladderflow_simulation
+  ladderflow_evaluation GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(ladderflow_tests PRIVATE
   LADDERFLOW_CLI="$<TARGET_FILE:ladderflow>"
   LADDERFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -4,8 +4,6 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 add_executable(ladderflow
   main.cpp
   command_line.cpp
-  graph_session.cpp
-  result_json.cpp
   command_run.cpp
   command_validate.cpp
   command_plugins.cpp
@@ -15,6 +13,10 @@ add_executable(ladderflow
   command_random_scenes.cpp
   command_ladder_model.cpp
   command_eval.cpp
+  eval_records.cpp
+  eval_summary.cpp
+  command_track.cpp
+  stop_request.cpp
   command_render.cpp)
-target_link_libraries(ladderflow PRIVATE ladderflow_framework ladderflow_simulation ladderflow_evaluation
+target_link_libraries(ladderflow PRIVATE ladderflow_session ladderflow_framework ladderflow_simulation ladderflow_evaluation
   nlohmann_json::nlohmann_json PkgConfig::CAIRO)

@@ -2,7 +2,7 @@
 
 #include "command_line.hpp"
 #include "commands.hpp"
-#include "graph_session.hpp"
+#include "session.hpp"
 
 namespace ladderflow::cli {
 
@@ -14,8 +14,8 @@ int command_dot(const Args& args) {
                  "  ladderflow dot graphs/ladder.yaml | dot -Tsvg > ladder.svg\n";
     return line.flag("help") ? 0 : 2;
   }
-  GraphSession session = load_graph(line.positionals[0], line.graph_params(), line.all("plugin-path"));
-  const ValidatedGraph& g = session.graph;
+  Session session(line.positionals[0], line.graph_params(), {line.all("plugin-path")});
+  const ValidatedGraph& g = session.graph();
   std::cout << "digraph \"" << (g.name.empty() ? g.file : g.name) << "\" {\n"
             << "  rankdir=TB;\n  node [shape=box, style=rounded, fontname=\"Helvetica\"];\n"
             << "  edge [fontname=\"Helvetica\", fontsize=10];\n";
@@ -26,6 +26,7 @@ int command_dot(const Args& args) {
     std::cout << "  \"" << g.nodes[edge.from_node].id << "\" -> \"" << g.nodes[edge.to_node].id << "\" [label=\""
               << edge.from_port << " > " << edge.to_port << "\"";
     if (edge.feedback) std::cout << ", style=dashed, constraint=false, color=\"#c0392b\"";
+    if (edge.next_scan) std::cout << ", penwidth=2";  // also carried to the next scan
     std::cout << "];\n";
   }
   std::cout << "}\n";

@@ -1,18 +1,24 @@
-// ladderflow eval: runs a graph over simulated scans and scores each
-// against its truth file (docs/evaluation.md).
-#include <algorithm>
+// ladderflow eval: runs graphs over simulated scans and scores each run
+// against its truth file (docs/evaluation.md). Each run's record goes to a
+// JSON-lines file the moment it ends, so nothing done is lost: a failing
+// scan is recorded and the rest go on, Ctrl-C (or SIGTERM from a
+// scheduler) stops after the current scan with the summary of what was
+// done, and --resume carries on from the file. --shard runs one of N
+// slices of the set; --merge joins the slices' summaries into the one a
+// single run gives.
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <nlohmann/json.hpp>
+#include <set>
 
 #include "command_line.hpp"
 #include "commands.hpp"
-#include "graph_session.hpp"
+#include "eval_records.hpp"
+#include "eval_summary.hpp"
 #include "ladderflow/errors.hpp"
-#include "ladderflow/executor.hpp"
-#include "pose_metrics.hpp"
 #include "result_json.hpp"
+#include "stop_request.hpp"
 
 namespace fs = std::filesystem;
 
@@ -20,185 +26,11 @@ namespace ladderflow::cli {
 
 namespace {
 
-struct SceneRun {
-  std::string name;
-  int repeat = 0;
-  bool has_ladder = false;
-  bool found = false;
-  bool success = false;
-  double score = 0;
-  eval::PoseError error;
-  bool has_error = false;
-  std::vector<eval::PoseError> pass_errors;  // of each pass's pose
-  // What the scan was taken with and of, for breakdowns (from the truth).
-  double tilt_deg = 0;
-  std::string sensor_type = "line_scanner";
-  std::string mounting = "none";  // of the first ladder: free, fixed; none without a ladder
-  std::string wall = "none";
-  double ms = 0;           // whole graph
-  double ms_no_io = 0;     // io.* nodes (file reading) left out
-  std::map<std::string, double> node_ms;
-};
-
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-double mean(const std::vector<double>& v) {
-  if (v.empty()) return NAN;
-  double s = 0;
-  for (double x : v) s += x;
-  return s / static_cast<double>(v.size());
-}
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const std::size_t i = std::min(v.size() - 1, static_cast<std::size_t>(std::ceil(p * v.size()) - 1));
-  return v[i];
-}
-
-// The half turn about the model's z axis: a straight ladder with its rungs
-// midway in the rails looks the same turned round (conventions.md).
-std::vector<Eigen::Matrix4d> default_symmetries() {
-  Eigen::Matrix4d half = Eigen::Matrix4d::Identity();
-  half(0, 0) = -1;
-  half(1, 1) = -1;
-  return {Eigen::Matrix4d::Identity(), half};
-}
-
-nlohmann::json summarize(const std::string& graph_path, const std::vector<SceneRun>& runs, const std::string& dir,
-                         int repeats, bool paper_table) {
-  std::size_t ladder_runs = 0, ladder_ok = 0, empty_runs = 0, empty_ok = 0;
-  std::vector<double> pos, rot, yaw, ex, ey, ez, times, times_no_io;
-  std::map<std::string, std::vector<double>> node_times;
-  for (const auto& run : runs) {
-    times.push_back(run.ms);
-    times_no_io.push_back(run.ms_no_io);
-    for (const auto& n : run.node_ms) node_times[n.first].push_back(n.second);
-    if (run.has_ladder) {
-      ++ladder_runs;
-      ladder_ok += run.success;
-      if (run.found && run.has_error) {
-        pos.push_back(run.error.position_m);
-        rot.push_back(run.error.rotation_deg);
-        yaw.push_back(run.error.yaw_deg);
-        ex.push_back(std::abs(run.error.position_xyz_m.x()));
-        ey.push_back(std::abs(run.error.position_xyz_m.y()));
-        ez.push_back(std::abs(run.error.position_xyz_m.z()));
-      }
-    } else {
-      ++empty_runs;
-      empty_ok += run.success;
-    }
-  }
-  const double success_rate = ladder_runs ? static_cast<double>(ladder_ok) / ladder_runs : NAN;
-  const double rejection_rate = empty_runs ? static_cast<double>(empty_ok) / empty_runs : NAN;
-  std::printf("\n%s on %s: %zu runs (%zu with a ladder, %zu without)\n", graph_path.c_str(), dir.c_str(), runs.size(),
-              ladder_runs, empty_runs);
-  std::printf("success rate (5 cm, 5 deg): %.1f%% (%zu/%zu)\n", 100 * success_rate, ladder_ok, ladder_runs);
-  if (empty_runs) std::printf("no-ladder rejection rate:   %.1f%% (%zu/%zu)\n", 100 * rejection_rate, empty_ok, empty_runs);
-  std::printf("over %zu found ladders: position error mean %.4f m, median %.4f m (|x| %.4f, |y| %.4f, |z| %.4f mean)\n",
-              pos.size(), mean(pos), median(pos), mean(ex), mean(ey), mean(ez));
-  std::printf("                        direction error mean %.3f deg, median %.3f deg; yaw error median %.3f deg\n",
-              mean(rot), median(rot), median(yaw));
-  std::printf("time: median %.1f ms, p95 %.1f ms; without file reading median %.1f ms\n", median(times),
-              percentile(times, 0.95), median(times_no_io));
-  std::printf("time per node (mean ms):");
-  for (const auto& n : node_times) std::printf(" %s %.1f;", n.first.c_str(), mean(n.second));
-  std::printf("\n");
-
-  if (paper_table) {
-    std::printf("\nPaper layout (Tables 1-3), means over %d repeat(s); sensor x is the optical axis. The paper's\n"
-                "\"position error\" is horizontal (from x and y only); ours is 3D, height included:\n", repeats);
-    std::printf("%-16s %-24s %-26s %-22s %-18s %-18s %s\n", "pattern", "error lateral (paper x) m",
-                "error along axis (paper y) m", "horizontal error m", "position error m", "direction error deg", "found");
-    std::map<std::string, std::vector<const SceneRun*>> by_scene;
-    for (const auto& run : runs) by_scene[run.name].push_back(&run);
-    for (const auto& entry : by_scene) {
-      std::vector<double> lat, along, horizontal, p, d;
-      std::size_t found = 0;
-      for (const SceneRun* run : entry.second) {
-        found += run->found;
-        if (!run->has_error) continue;
-        lat.push_back(std::abs(run->error.position_xyz_m.y()));
-        along.push_back(std::abs(run->error.position_xyz_m.x()));
-        horizontal.push_back(std::hypot(run->error.position_xyz_m.x(), run->error.position_xyz_m.y()));
-        p.push_back(run->error.position_m);
-        d.push_back(run->error.rotation_deg);
-      }
-      std::printf("%-16s %-24.5f %-26.5f %-22.5f %-18.5f %-18.3f %zu/%zu\n", entry.first.c_str(), mean(lat), mean(along),
-                  mean(horizontal), mean(p), mean(d), found, entry.second.size());
-    }
-  }
-
-  {
-    nlohmann::json json;
-    json["graph"] = graph_path;
-    json["scenes"] = dir;
-    json["repeat"] = repeats;
-    json["success_rate"] = success_rate;
-    json["rejection_rate"] = rejection_rate;
-    json["mean_position_error_m"] = mean(pos);
-    json["median_position_error_m"] = median(pos);
-    json["mean_rotation_error_deg"] = mean(rot);
-    json["median_rotation_error_deg"] = median(rot);
-    json["median_time_ms"] = median(times);
-    json["p95_time_ms"] = percentile(times, 0.95);
-    json["median_time_without_io_ms"] = median(times_no_io);
-    nlohmann::json per_node = nlohmann::json::object();
-    for (const auto& n : node_times) per_node[n.first] = mean(n.second);
-    json["mean_node_ms"] = per_node;
-    nlohmann::json list = nlohmann::json::array();
-    for (const auto& run : runs) {
-      nlohmann::json r{{"name", run.name}, {"repeat", run.repeat}, {"has_ladder", run.has_ladder}, {"found", run.found},
-                       {"success", run.success}, {"score", run.score}, {"time_ms", run.ms}, {"time_without_io_ms", run.ms_no_io},
-                       {"tilt_deg", run.tilt_deg}, {"sensor_type", run.sensor_type}, {"mounting", run.mounting},
-                       {"wall", run.wall}};
-      if (run.has_error) {
-        r["position_error_m"] = run.error.position_m;
-        r["position_error_xyz_m"] = {run.error.position_xyz_m.x(), run.error.position_xyz_m.y(), run.error.position_xyz_m.z()};
-        r["rotation_error_deg"] = run.error.rotation_deg;
-        r["yaw_error_deg"] = run.error.yaw_deg;
-        nlohmann::json passes = nlohmann::json::array();
-        for (const auto& e : run.pass_errors) passes.push_back({{"position_error_m", e.position_m}, {"rotation_error_deg", e.rotation_deg}});
-        r["pass_errors"] = passes;
-      }
-      list.push_back(r);
-    }
-    json["runs"] = list;
-    return json;
-  }
-}
-
-// The truth's gravity direction in the sensor frame; a truth file written
-// before it was recorded has the sensor's angles (pitch at least) instead.
-Eigen::Vector3d truth_gravity(const nlohmann::json& truth) {
-  if (truth.contains("gravity_sensor")) {
-    const auto& g = truth.at("gravity_sensor");
-    return Eigen::Vector3d(g.at(0).get<double>(), g.at(1).get<double>(), g.at(2).get<double>());
-  }
-  const auto sensor = truth.value("sensor", nlohmann::json::object());
-  auto angle = [&](const char* key) { return sensor.value(key, 0.0) * M_PI / 180.0; };
-  const Eigen::Matrix3d floor_sensor = (Eigen::AngleAxisd(angle("yaw_deg"), Eigen::Vector3d::UnitZ()) *
-                                        Eigen::AngleAxisd(angle("pitch_deg"), Eigen::Vector3d::UnitY()) *
-                                        Eigen::AngleAxisd(angle("roll_deg"), Eigen::Vector3d::UnitX()))
-                                           .toRotationMatrix();
-  return floor_sensor.transpose() * Eigen::Vector3d(0, 0, -1);
-}
-
-// A graph parameter's text for a direction: "[x, y, z]".
-std::string vector_text(const Eigen::Vector3d& v) {
-  const Eigen::Vector3d u = v + Eigen::Vector3d::Zero();  // -0 becomes 0
-  char text[96];
-  std::snprintf(text, sizeof(text), "[%.9g, %.9g, %.9g]", u.x(), u.y(), u.z());
-  return text;
-}
-
 const char* kHelp =
     "usage: ladderflow eval GRAPH.yaml [GRAPH.yaml]... --scenes DIR [--param NAME=VALUE]... [--repeat N]\n"
-    "                      [--gravity truth] [--output FILE.json] [--paper-table] [--threads N] [--quiet]\n"
+    "                      [--gravity truth] [--track] [--output FILE.json] [--runs FILE.jsonl] [--resume]\n"
+    "                      [--shard I/N] [--paper-table] [--threads N] [--quiet]\n"
+    "       ladderflow eval --merge A.json B.json... --output ALL.json\n"
     "Runs the graph on every DIR/*.truth.json scan (parameter `scene` set to its scan,\n"
     "`seed` to the base seed + repeat, `model` to the scan's own ladder model when its\n"
     "truth names one; with --gravity truth, `gravity` to the truth's gravity direction\n"
@@ -206,17 +38,161 @@ const char* kHelp =
     "symmetries, and prints a line per run and a summary. --paper-table prints the\n"
     "layout of the paper's Tables 1 to 3 (means over the repeats, per scene). With several\n"
     "graphs, each scan is run through each graph in turn, and a comparison (time ratios\n"
-    "to the first graph, measured in this one run) closes the report.\n";
+    "to the first graph, measured in this one run) closes the report.\n"
+    "  --track        DIR is a sequence (or a folder of sequence folders): the scans run in\n"
+    "                 order, each with the last confirmed pose as its prior\n"
+    "  --runs F       each run's record, a JSON line written as the run ends\n"
+    "                 (default with --output X.json: X.runs.jsonl)\n"
+    "  --resume       carry on from --runs: the runs recorded there are not run again\n"
+    "  --shard I/N    only the I-th (0 to N-1) of N slices of the set (sequences stay whole)\n"
+    "  --merge        join shard summaries into the summary of the whole set\n"
+    "Exit status: 0, 1 when a run failed (recorded; the others ran), 2 usage, 130 interrupted.\n";
+
+struct Shard {
+  std::size_t index = 0, count = 1;
+};
+
+Shard parse_shard(const std::string& text) {
+  Shard shard;
+  const auto slash = text.find('/');
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument(text);
+    std::size_t used = 0;
+    shard.index = std::stoul(text.substr(0, slash), &used);
+    if (used != slash) throw std::invalid_argument(text);
+    shard.count = std::stoul(text.substr(slash + 1), &used);
+    if (used != text.size() - slash - 1 || shard.count < 1 || shard.index >= shard.count) throw std::invalid_argument(text);
+  } catch (const std::exception&) {
+    throw UsageError("--shard takes I/N with 0 <= I < N (the slice of a job array), not '" + text + "'");
+  }
+  return shard;
+}
+
+std::string default_runs_path(const std::string& output) {
+  if (output.empty()) return "";
+  const fs::path path(output);
+  return (path.parent_path() / (path.stem().string() + ".runs.jsonl")).string();
+}
+
+// The records a runs file holds. A last line cut short (the process was
+// killed while writing it) is dropped; any other bad line is an error.
+std::vector<nlohmann::json> read_runs_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw UsageError(path + ": cannot read the runs file to resume from");
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) lines.push_back(line);
+  std::vector<nlohmann::json> records;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    auto record = nlohmann::json::parse(lines[i], nullptr, false);
+    if (record.is_discarded() || !record.is_object() || !record.contains("index")) {
+      if (i + 1 == lines.size()) break;
+      throw UsageError(path + ":" + std::to_string(i + 1) + ": not a run record");
+    }
+    records.push_back(std::move(record));
+  }
+  return records;
+}
+
+void write_lines_atomically(const std::string& path, const std::vector<nlohmann::json>& records) {
+  const fs::path target(path);
+  const fs::path temporary = target.parent_path() / ("." + target.filename().string() + ".tmp");
+  {
+    std::ofstream out(temporary, std::ios::trunc);
+    for (const auto& r : records) out << r.dump() << "\n";
+    if (!out.flush()) throw RunError(path + ": cannot write the runs file");
+  }
+  std::error_code ec;
+  fs::rename(temporary, target, ec);
+  if (ec) throw RunError(path + ": cannot move the runs file into place: " + ec.message());
+}
+
+void print_run_line(const nlohmann::json& r, std::size_t graphs) {
+  if (graphs > 1) std::printf("%-24s ", fs::path(r["graph"].get<std::string>()).filename().c_str());
+  std::printf("%-16s rep %2d  %-9s ", r["name"].get<std::string>().c_str(), r["repeat"].get<int>(),
+              r["has_ladder"].get<bool>() ? "ladder" : "no-ladder");
+  if (r["status"] != "ok") {
+    std::printf("FAILED: %s\n", r["error"].get<std::string>().c_str());
+    std::fflush(stdout);
+    return;
+  }
+  std::printf("found=%-5s", r["found"].get<bool>() ? "true" : "false");
+  if (r.contains("position_error_m")) {
+    const auto& xyz = r["position_error_xyz_m"];
+    std::printf("  pos %7.4f m (x %+7.4f y %+7.4f z %+7.4f)  rot %6.2f deg  yaw %6.2f deg",
+                r["position_error_m"].get<double>(), xyz[0].get<double>(), xyz[1].get<double>(), xyz[2].get<double>(),
+                r["rotation_error_deg"].get<double>(), r["yaw_error_deg"].get<double>());
+    const auto& passes = r["pass_errors"];
+    if (passes.size() > 1)
+      std::printf("  [pass 1: %.4f m, %.2f deg]", passes[0]["position_error_m"].get<double>(),
+                  passes[0]["rotation_error_deg"].get<double>());
+  }
+  if (r.contains("track") && r["track"].value("prior", false))
+    std::printf("  [tracked%s]", r["track"].value("confirmed", false) ? "" : ", redetected");
+  std::printf("  %s  %7.1f ms\n", r["success"].get<bool>() ? "ok  " : "FAIL", r["time_ms"].get<double>());
+  std::fflush(stdout);
+}
+
+int merge_summaries(const CommandLine& line) {
+  const std::string output = line.option("output");
+  if (output.empty()) throw UsageError("eval --merge needs --output ALL.json");
+  check_output_path(output);
+  if (line.positionals.empty()) throw UsageError("eval --merge takes the shards' summary files");
+  std::vector<std::string> graphs;
+  std::string scenes;
+  int repeats = 1;
+  std::size_t planned = 0;
+  std::vector<nlohmann::json> records;
+  std::set<std::string> seen;
+  for (const auto& path : line.positionals) {
+    nlohmann::json summary;
+    try {
+      std::ifstream in(path);
+      if (!in) throw std::runtime_error("cannot read it");
+      summary = nlohmann::json::parse(in);
+      const auto these = graphs_of_summary(summary);
+      if (graphs.empty()) {
+        graphs = these;
+        scenes = summary.value("scenes", std::string());
+        const nlohmann::json& first = summary.contains("graphs") ? summary["graphs"][0] : summary;
+        repeats = first.value("repeat", 1);
+        planned = summary.value("planned_runs", std::size_t(0));
+      } else if (these != graphs) {
+        throw std::runtime_error("it evaluates other graphs than " + line.positionals[0]);
+      }
+    } catch (const std::exception& e) {
+      throw UsageError(path + ": not an eval summary to merge: " + e.what());
+    }
+    for (auto& r : records_of_summary(summary)) {
+      if (!seen.insert(record_key(r)).second)
+        throw UsageError(path + ": run " + r.value("name", std::string()) + " (repeat " +
+                         std::to_string(r.value("repeat", 0)) + ") is in two of the files merged");
+      records.push_back(std::move(r));
+    }
+  }
+  sort_records(records);
+  SummaryContext context{scenes, repeats, line.flag("paper-table"), !line.flag("quiet")};
+  nlohmann::json merged = summary_file(graphs, records, context);
+  merged["planned_runs"] = planned;
+  merged["complete"] = planned == records.size();
+  if (planned != records.size())
+    std::fprintf(stderr, "ladderflow eval --merge: %zu of %zu runs merged; some shards are missing or incomplete\n",
+                 records.size(), planned);
+  write_json_atomically(output, merged);
+  return 0;
+}
 
 }  // namespace
 
 int command_eval(const Args& args) {
-  const auto line = parse_command_line(args, {"scenes", "param", "repeat", "output", "threads", "gravity", "plugin-path"},
-                                       {"help", "paper-table", "quiet"});
+  const auto line = parse_command_line(
+      args, {"scenes", "param", "repeat", "output", "threads", "gravity", "plugin-path", "runs", "shard"},
+      {"help", "paper-table", "quiet", "resume", "merge", "track"});
   if (line.flag("help")) {
     std::cout << kHelp;
     return 0;
   }
+  if (line.flag("merge")) return merge_summaries(line);
   if (line.positionals.empty() || line.option("scenes").empty())
     throw UsageError(std::string("eval takes one or more graphs and --scenes DIR\n") + kHelp);
   const std::vector<std::string>& graph_paths = line.positionals;
@@ -224,16 +200,14 @@ int command_eval(const Args& args) {
   if (!fs::is_directory(dir)) throw UsageError(dir + ": no such scene folder");
   const int repeats = line.integer_option("repeat", 1, 1, 10000);
   const int threads = line.integer_option("threads", 0, 0, 1024);
+  const bool tracking = line.flag("track");
+  if (tracking && repeats > 1) throw UsageError("--track runs each sequence once; leave out --repeat");
   const std::string output = line.option("output");
   if (!output.empty()) check_output_path(output);
-
-  std::vector<fs::path> truths;
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    const std::string name = entry.path().filename().string();
-    if (name.size() > 11 && name.substr(name.size() - 11) == ".truth.json") truths.push_back(entry.path());
-  }
-  std::sort(truths.begin(), truths.end());
-  if (truths.empty()) throw UsageError(dir + ": no *.truth.json files (make them with ladderflow simulate)");
+  const std::string runs_path = line.option("runs", default_runs_path(output));
+  if (!runs_path.empty()) check_output_path(runs_path);
+  if (line.flag("resume") && runs_path.empty()) throw UsageError("--resume needs the runs file: --runs FILE.jsonl or --output");
+  const Shard shard = parse_shard(line.option("shard", "0/1"));
 
   auto params = line.graph_params();
   const std::string gravity = line.option("gravity");
@@ -244,129 +218,105 @@ int command_eval(const Args& args) {
   int base_seed = 1;
   if (params.count("seed")) base_seed = std::atoi(params["seed"].c_str());
 
-  // Read once: every run uses the same graphs and the same loaded plugins.
-  std::vector<GraphDef> definitions;
-  for (const auto& path : graph_paths) definitions.push_back(parse_graph_file(path));
-  PluginRegistry registry(PluginRegistry::default_search_dirs(line.all("plugin-path")));
-  std::vector<std::vector<SceneRun>> runs_by_graph(graph_paths.size());
-  for (const auto& truth_path : truths) {
-    nlohmann::json truth;
-    std::string scan, model_file, sensor_type = "line_scanner", mounting = "none", wall = "none";
-    bool has_ladder = false;
-    Eigen::Vector3d gravity_sensor;
-    double tilt_deg = 0;
-    try {
-      std::ifstream in(truth_path);
-      truth = nlohmann::json::parse(in);
-      scan = (truth_path.parent_path() / truth.at("scan").get<std::string>()).string();
-      has_ladder = !truth.at("ladders").empty();
-      truth.at("name").get<std::string>();
-      gravity_sensor = truth_gravity(truth).normalized();
-      tilt_deg = truth.contains("tilt_deg") ? truth["tilt_deg"].get<double>()
-                                            : std::acos(std::clamp(-gravity_sensor.z(), -1.0, 1.0)) * 180.0 / M_PI;
-      sensor_type = truth.value("sensor", nlohmann::json::object()).value("type", sensor_type);
-      if (has_ladder) {
-        const auto& ladder = truth["ladders"][0];
-        matrix_from_json(ladder.at("T_sensor_model"));
-        mounting = ladder.value("mounting", std::string("free"));
-        wall = ladder.value("wall", wall);
-        if (ladder.contains("model_file"))
-          model_file = (truth_path.parent_path() / ladder["model_file"].get<std::string>()).string();
-      }
-    } catch (const std::exception& e) {
-      throw RunError(truth_path.string() + ": cannot read the truth file: " + e.what());
+  const std::vector<EvalScene> all_scenes = list_scenes(dir, tracking);
+  // This shard's scans; a sequence is never split.
+  std::vector<const EvalScene*> scenes;
+  {
+    std::map<std::string, std::size_t> unit_of_sequence;
+    for (const auto& scene : all_scenes) {
+      const std::size_t unit = tracking ? unit_of_sequence.emplace(scene.sequence, unit_of_sequence.size()).first->second
+                                        : scene.index;
+      if (unit % shard.count == shard.index) scenes.push_back(&scene);
     }
-    for (int r = 0; r < repeats; ++r) {
+  }
+  const std::size_t planned = all_scenes.size() * repeats * graph_paths.size();
+
+  // One session per graph: loaded and configured once for every scan.
+  std::vector<std::unique_ptr<Session>> sessions;
+  for (const auto& path : graph_paths)
+    sessions.push_back(std::make_unique<Session>(path, params, SessionOptions{line.all("plugin-path"), threads, {}}));
+
+  std::vector<nlohmann::json> records;
+  std::set<std::string> done;
+  if (line.flag("resume") && fs::exists(runs_path)) {
+    for (auto& r : read_runs_file(runs_path)) {
+      const std::size_t g = r.value("graph_index", std::size_t(0));
+      if (g >= graph_paths.size() || r.value("graph", std::string()) != graph_paths[g])
+        throw UsageError(runs_path + ": written for other graphs (" + r.value("graph", std::string()) + "); not resuming");
+      if (done.insert(record_key(r)).second) records.push_back(std::move(r));
+    }
+    write_lines_atomically(runs_path, records);  // without a cut-short last line
+    if (!line.flag("quiet")) std::printf("resuming: %zu runs recorded in %s\n", records.size(), runs_path.c_str());
+    if (tracking && !records.empty())
+      std::fprintf(stderr, "ladderflow eval: resuming a tracked sequence starts its next scan without a prior\n");
+  }
+  std::ofstream runs_file;
+  if (!runs_path.empty()) {
+    runs_file.open(runs_path, line.flag("resume") ? std::ios::app : std::ios::trunc);
+    if (!runs_file) throw UsageError(runs_path + ": cannot write the runs file");
+  }
+
+  StopRequest stop;
+  bool failed = false;
+  std::string sequence;
+  for (const EvalScene* scene : scenes) {
+    if (stop.requested()) break;
+    if (tracking && scene->sequence != sequence) {
+      for (auto& session : sessions) session->reset_track();
+      sequence = scene->sequence;
+    }
+    for (int r = 0; r < repeats && !stop.requested(); ++r) {
       for (std::size_t g = 0; g < graph_paths.size(); ++g) {
-        auto run_params = params;
-        run_params["scene"] = scan;
-        run_params["seed"] = std::to_string(base_seed + r);
-        // The scan's own ladder, when it is not the default model: a tall
-        // fixed ladder must be matched against itself.
-        if (!model_file.empty()) run_params["model"] = model_file;
-        if (!gravity.empty()) run_params["gravity"] = vector_text(gravity_sensor);
-        GraphSession session;
-        session.graph = validate_graph(definitions[g], registry, run_params);
-        Executor executor(session.graph);
-        RunOptions options;
-        options.threads = threads;
-        const RunResult result = executor.run(options);
-        const auto json = result_to_json(session.graph, result);
-
-        SceneRun run;
-        run.name = truth.at("name").get<std::string>();
-        run.repeat = r;
-        run.has_ladder = has_ladder;
-        run.tilt_deg = tilt_deg;
-        run.sensor_type = sensor_type;
-        run.mounting = mounting;
-        run.wall = wall;
-        run.found = json["found"].get<bool>();
-        run.score = json["score"].is_number() ? json["score"].get<double>() : NAN;
-        run.ms = result.total_ms;
-        run.ms_no_io = result.total_ms;
-        for (const auto& pass : result.passes)
-          for (const auto& node : pass.runs) {
-            run.node_ms[node.node] += node.ms;
-            if (node.type.rfind("io.", 0) == 0) run.ms_no_io -= node.ms;
+        nlohmann::json record;
+        std::string key = std::to_string(scene->index) + "/" + std::to_string(r) + "/" + std::to_string(g);
+        if (done.count(key)) continue;
+        if (!scene->error.empty()) {
+          record = failed_run(*scene, g, graph_paths[g], r, scene->error);
+        } else {
+          const ParamMap overrides = run_params(*scene, params, base_seed, r, !gravity.empty());
+          try {
+            const ScanOutcome outcome = tracking ? sessions[g]->track(overrides) : sessions[g]->run(overrides);
+            record = score_run(*scene, outcome, g, graph_paths[g], r);
+          } catch (const Error& e) {
+            // A graph the run's parameters make invalid is the command's
+            // error, not the scan's: every scan would fail the same way.
+            if (e.exit_status() == 2) throw;
+            if (tracking) sessions[g]->reset_track();
+            record = failed_run(*scene, g, graph_paths[g], r, e.what());
+          } catch (const std::exception& e) {
+            if (tracking) sessions[g]->reset_track();
+            record = failed_run(*scene, g, graph_paths[g], r, e.what());
           }
-        if (has_ladder && !json["T_sensor_model"].is_null()) {
-          std::vector<Eigen::Matrix4d> symmetries = default_symmetries();
-          const Value model = result.output(session.graph, "model");
-          if (!model.empty() && model.type() == PortType::Model) symmetries = model.get<Model>().symmetries;
-          const Eigen::Matrix4d true_pose = matrix_from_json(truth["ladders"][0]["T_sensor_model"]);
-          run.error = eval::pose_error(matrix_from_json(json["T_sensor_model"]), true_pose, symmetries);
-          run.has_error = true;
-          for (const auto& pass : json["passes"])
-            if (!pass["T_sensor_model"].is_null())
-              run.pass_errors.push_back(eval::pose_error(matrix_from_json(pass["T_sensor_model"]), true_pose, symmetries));
         }
-        run.success = has_ladder ? (run.found && run.has_error && eval::is_success(run.error)) : !run.found;
-        if (!line.flag("quiet")) {
-          if (graph_paths.size() > 1) std::printf("%-24s ", fs::path(graph_paths[g]).filename().c_str());
-          std::printf("%-16s rep %2d  %-9s found=%-5s", run.name.c_str(), r, has_ladder ? "ladder" : "no-ladder",
-                      run.found ? "true" : "false");
-          if (run.has_error)
-            std::printf("  pos %7.4f m (x %+7.4f y %+7.4f z %+7.4f)  rot %6.2f deg  yaw %6.2f deg",
-                        run.error.position_m, run.error.position_xyz_m.x(), run.error.position_xyz_m.y(),
-                        run.error.position_xyz_m.z(), run.error.rotation_deg, run.error.yaw_deg);
-          if (run.pass_errors.size() > 1)
-            std::printf("  [pass 1: %.4f m, %.2f deg]", run.pass_errors[0].position_m, run.pass_errors[0].rotation_deg);
-          std::printf("  %s  %7.1f ms\n", run.success ? "ok  " : "FAIL", run.ms);
-          std::fflush(stdout);
+        if (record["status"] != "ok") {
+          failed = true;
+          std::fprintf(stderr, "ladderflow eval: %s\n", record["error"].get<std::string>().c_str());
         }
-        runs_by_graph[g].push_back(std::move(run));
+        if (runs_file.is_open()) {
+          runs_file << record.dump() << "\n";
+          runs_file.flush();
+        }
+        if (!line.flag("quiet")) print_run_line(record, graph_paths.size());
+        records.push_back(std::move(record));
       }
     }
   }
 
-  std::vector<nlohmann::json> summaries;
-  for (std::size_t g = 0; g < graph_paths.size(); ++g)
-    summaries.push_back(summarize(graph_paths[g], runs_by_graph[g], dir, repeats, line.flag("paper-table")));
-  if (graph_paths.size() > 1) {
-    std::printf("\nComparison on the same scans, in this one run (time ratio: median time over %s's):\n",
-                graph_paths[0].c_str());
-    std::printf("%-28s %-10s %-10s %-14s %-14s %-12s %s\n", "graph", "success", "rejection", "median pos m",
-                "median rot deg", "median ms", "time ratio");
-    for (const auto& s : summaries) {
-      const double ratio = s["median_time_ms"].get<double>() / summaries[0]["median_time_ms"].get<double>();
-      std::printf("%-28s %-10.3f %-10.3f %-14.4f %-14.3f %-12.1f %.2f\n",
-                  fs::path(s["graph"].get<std::string>()).filename().c_str(), s.value("success_rate", NAN),
-                  s.value("rejection_rate", NAN), s.value("median_position_error_m", NAN),
-                  s.value("median_rotation_error_deg", NAN), s["median_time_ms"].get<double>(), ratio);
-    }
+  sort_records(records);
+  SummaryContext context{dir, repeats, line.flag("paper-table"), true};
+  nlohmann::json summary = summary_file(graph_paths, records, context);
+  summary["planned_runs"] = planned;  // of the whole set: what --merge checks against
+  summary["complete"] = records.size() == scenes.size() * repeats * graph_paths.size();
+  if (shard.count > 1) summary["shard"] = std::to_string(shard.index) + "/" + std::to_string(shard.count);
+  const bool interrupted = stop.requested();
+  if (interrupted) {
+    summary["interrupted"] = true;
+    std::fprintf(stderr, "ladderflow eval: interrupted; %zu runs recorded%s%s\n", records.size(),
+                 runs_path.empty() ? "" : ", carry on with --resume: ", runs_path.c_str());
   }
-  if (!output.empty()) {
-    if (summaries.size() == 1) {
-      write_json_atomically(output, summaries[0]);
-    } else {
-      nlohmann::json all;
-      all["scenes"] = dir;
-      all["graphs"] = summaries;
-      write_json_atomically(output, all);
-    }
-  }
-  return 0;
+  if (!output.empty()) write_json_atomically(output, summary);
+  if (interrupted) return kInterruptedStatus;
+  return failed ? 1 : 0;
 }
 
 }  // namespace ladderflow::cli

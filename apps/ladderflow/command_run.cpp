@@ -3,9 +3,8 @@
 
 #include "command_line.hpp"
 #include "commands.hpp"
-#include "graph_session.hpp"
-#include "ladderflow/executor.hpp"
 #include "result_json.hpp"
+#include "session.hpp"
 
 namespace ladderflow::cli {
 
@@ -22,6 +21,14 @@ const char* kHelp =
     "  --threads N         worker threads (default: all cores); results do not depend on it\n";
 }  // namespace
 
+void print_node_line(const NodeRun& run) {
+  if (run.skipped) return;
+  const char* how = run.reused ? " (reused)" : run.from_last_run ? " (last scan's)" : run.given ? " (given)" : "";
+  std::fprintf(stderr, "[pass %d] %-20s %-34s %9zu -> %9zu points %9.1f ms%s\n", run.pass, run.node.c_str(),
+               run.type.c_str(), run.points_in, run.points_out, run.ms, how);
+  for (const auto& note : run.notes) std::fprintf(stderr, "[pass %d] %-20s note: %s\n", run.pass, run.node.c_str(), note.c_str());
+}
+
 int command_run(const Args& args) {
   const auto line = parse_command_line(args, {"param", "output", "threads", "plugin-path"}, {"quiet", "help"});
   if (line.flag("help")) {
@@ -33,19 +40,10 @@ int command_run(const Args& args) {
   if (!output.empty()) check_output_path(output);
   const int threads = line.integer_option("threads", 0, 0, 1024);
 
-  GraphSession session = load_graph(line.positionals[0], line.graph_params(), line.all("plugin-path"));
-  Executor executor(session.graph);
-  RunOptions options;
-  options.threads = threads;
-  if (!line.flag("quiet")) {
-    options.on_node_done = [](const NodeRun& run) {
-      std::fprintf(stderr, "[pass %d] %-20s %-34s %9zu -> %9zu points %9.1f ms%s\n", run.pass, run.node.c_str(),
-                   run.type.c_str(), run.points_in, run.points_out, run.ms, run.reused ? " (reused)" : "");
-      for (const auto& note : run.notes) std::fprintf(stderr, "[pass %d] %-20s note: %s\n", run.pass, run.node.c_str(), note.c_str());
-    };
-  }
-  const RunResult result = executor.run(options);
-  const auto json = result_to_json(session.graph, result);
+  SessionOptions options{line.all("plugin-path"), threads, {}};
+  if (!line.flag("quiet")) options.on_node_done = print_node_line;
+  Session session(line.positionals[0], line.graph_params(), options);
+  const auto json = session.run().json;
   if (output.empty()) std::cout << json.dump(2) << "\n";
   else write_json_atomically(output, json);
   return 0;

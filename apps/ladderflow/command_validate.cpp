@@ -2,8 +2,7 @@
 
 #include "command_line.hpp"
 #include "commands.hpp"
-#include "graph_session.hpp"
-#include "ladderflow/executor.hpp"
+#include "session.hpp"
 
 namespace ladderflow::cli {
 
@@ -15,10 +14,13 @@ int command_validate(const Args& args) {
                  "prints every problem as file:line:column and exits 2 if there is any.\n";
     return line.flag("help") ? 0 : 2;
   }
-  GraphSession session = load_graph(line.positionals[0], line.graph_params(), line.all("plugin-path"));
-  Executor configured(session.graph);  // configure() may reject parameter combinations
-  std::cout << line.positionals[0] << ": valid (" << session.graph.nodes.size() << " nodes, " << session.graph.edges.size()
-            << " edges, " << session.graph.passes << (session.graph.passes == 1 ? " pass" : " passes") << ")\n";
+  // Loading configures every node: configure() may reject parameter combinations.
+  Session session(line.positionals[0], line.graph_params(), {line.all("plugin-path")});
+  const ValidatedGraph& graph = session.graph();
+  std::cout << line.positionals[0] << ": valid (" << graph.nodes.size() << " nodes, " << graph.edges.size() << " edges, "
+            << graph.passes << (graph.passes == 1 ? " pass" : " passes");
+  if (graph.tracks()) std::cout << "; tracks across scans, " << graph.tracking.passes << " with a prior";
+  std::cout << ")\n";
   return 0;
 }
 

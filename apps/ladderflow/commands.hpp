@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "ladderflow/executor.hpp"
+
 namespace ladderflow::cli {
 
 using Args = std::vector<std::string>;
@@ -18,5 +20,9 @@ int command_random_scenes(const Args& args);
 int command_ladder_model(const Args& args);
 int command_eval(const Args& args);
 int command_render(const Args& args);
+int command_track(const Args& args);
+
+// The progress line of a node on stderr (run, track).
+void print_node_line(const NodeRun& run);
 
 }  // namespace ladderflow::cli

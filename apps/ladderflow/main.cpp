@@ -14,6 +14,7 @@ const char* kUsage =
     "\n"
     "commands:\n"
     "  run GRAPH.yaml       run a graph   [--param NAME=VALUE]... [--output RESULT.json] [--threads N] [--quiet]\n"
+    "  track GRAPH.yaml     run a graph over a sequence of scans   --scenes DIR_OR_FILES... --output OUT.jsonl\n"
     "  validate GRAPH.yaml  check a graph without running it\n"
     "  plugins [TYPE]       list node types with their ports and parameters\n"
     "  dot GRAPH.yaml       print the graph for Graphviz (feedback edges dashed)\n"
@@ -24,7 +25,8 @@ const char* kUsage =
     "  render CLOUD         draw a scan (and a result, a truth) to PNG   --out FILE.png\n"
     "\n"
     "Every command takes --plugin-path DIR (repeatable) and --help.\n"
-    "Exit status: 0 success, 1 failure while running, 2 usage or graph error.\n";
+    "Exit status: 0 success, 1 failure while running, 2 usage or graph error,\n"
+    "130 interrupted (eval, track: what was done is written).\n";
 
 }  // namespace
 
@@ -35,7 +37,7 @@ int main(int argc, char** argv) {
       {"plugins", command_plugins},   {"dot", command_dot},
       {"simulate", command_simulate}, {"random-scenes", command_random_scenes},
       {"ladder-model", command_ladder_model}, {"eval", command_eval},
-      {"render", command_render}};
+      {"render", command_render},     {"track", command_track}};
   if (argc < 2) {
     std::cerr << kUsage;
     return 2;

@@ -48,9 +48,10 @@ class Parser {
       else if (key == "nodes") parse_nodes(value, graph);
       else if (key == "edges") parse_edges(value, graph);
       else if (key == "outputs") parse_outputs(value, graph);
+      else if (key == "tracking") parse_tracking(value, graph);
       else
         fail(entry.first, "unknown top-level key '" + key +
-                              "' (expected graph, doc, passes, params, nodes, edges, outputs)");
+                              "' (expected graph, doc, passes, params, nodes, edges, outputs, tracking)");
     }
     if (!root["nodes"]) fail(root, "the graph has no 'nodes'");
     if (!diagnostics_.empty()) throw GraphError(diagnostics_);
@@ -108,6 +109,44 @@ class Parser {
       for (const auto& entry : node) value.fields.emplace_back(key(entry.first), raw(entry.second, depth + 1));
     }
     return value;
+  }
+
+  // tracking: {passes: N, skip: [node, ...]}
+  void parse_tracking(const YAML::Node& node, GraphDef& graph) {
+    graph.tracking.present = true;
+    graph.tracking.where = at(node);
+    if (!node.IsMap()) return fail(node, "'tracking' must be a map with 'passes' and 'skip'");
+    for (const auto& field : node) {
+      const std::string key = this->key(field.first);
+      if (!field.first.IsScalar()) continue;
+      const YAML::Node& value = field.second;
+      if (key == "passes") {
+        graph.tracking.passes_where = at(value);
+        const std::string text = scalar(value, "passes");
+        try {
+          std::size_t used = 0;
+          const int passes = std::stoi(text, &used);
+          if (used != text.size() || passes < 1 || passes > 100) throw std::invalid_argument(text);
+          graph.tracking.passes = passes;
+        } catch (const std::exception&) {
+          fail(value, "'tracking: passes' must be a whole number from 1 to 100, not '" + text + "'");
+        }
+      } else if (key == "skip") {
+        if (!value.IsSequence()) {
+          fail(value, "'tracking: skip' must be a list of node ids");
+          continue;
+        }
+        for (const auto& id : value) graph.tracking.skip.emplace_back(scalar(id, "skip"), at(id));
+      } else if (key == "params") {
+        if (!value.IsMap()) {
+          fail(value, "'tracking: params' must be a map of graph parameters");
+          continue;
+        }
+        for (const auto& param : value) graph.tracking.params.emplace_back(this->key(param.first), raw(param.second));
+      } else if (key != "doc") {
+        fail(field.first, "unknown key '" + key + "' in 'tracking' (expected passes, skip, params, doc)");
+      }
+    }
   }
 
   void parse_passes(const YAML::Node& node, GraphDef& graph) {
@@ -236,8 +275,10 @@ class Parser {
             edge.feedback = flag == "true";
           } else if (key == "initial") {
             edge.initial = raw(field.second);
+          } else if (key == "next_scan_if") {
+            edge.next_scan_if = port_ref(scalar(field.second, "next_scan_if"), field.second, "condition");
           } else {
-            fail(field.first, "unknown key '" + key + "' in an edge (expected from, to, feedback, initial)");
+            fail(field.first, "unknown key '" + key + "' in an edge (expected from, to, feedback, initial, next_scan_if)");
           }
         }
         if (!has_from || !has_to) {
@@ -249,6 +290,8 @@ class Parser {
                          " needs 'initial:' (its first-pass value; null for none)");
         if (!edge.feedback && edge.initial)
           fail(item, "'initial' is only for feedback edges (add 'feedback: true')");
+        if (!edge.feedback && edge.next_scan_if)
+          fail(item, "'next_scan_if' is only for feedback edges (add 'feedback: true' and 'initial:')");
       } else {
         fail(item, "an edge is 'node.port -> node.port' or {from, to}");
         continue;

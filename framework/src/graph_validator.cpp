@@ -78,6 +78,7 @@ class Validator {
     resolve_edges();
     check_inputs_fed();
     resolve_outputs();
+    if (diagnostics_.empty()) validate_tracking(graph_, result_, diagnostics_);
     if (diagnostics_.empty()) order_nodes();
     if (!diagnostics_.empty()) throw GraphError(diagnostics_);
     return std::move(result_);
@@ -256,6 +257,32 @@ class Validator {
 
   bool convert(const RawValue& raw, const ParamSpec& spec, const std::string& node, ParamValue& out) {
     const std::string expected = std::string("parameter '") + spec.name + "' expects " + param_type_name(spec.type);
+    if (spec.type == ParamType::RealList && raw.kind == RawValue::Kind::Scalar) {
+      // A graph parameter holding a list: "${distances}" -> "[0.1, 0.05]".
+      std::string text;
+      if (!substitute(raw.scalar, raw.where, node, text)) return false;
+      RawValue list;
+      list.kind = RawValue::Kind::Sequence;
+      list.where = raw.where;
+      const auto open = text.find_first_not_of(" \t"), close = text.find_last_not_of(" \t");
+      if (open == std::string::npos || text[open] != '[' || text[close] != ']') {
+        fail(raw.where, expected + ", e.g. [1.0, 2.0], got '" + text + "'", node);
+        return false;
+      }
+      std::size_t start = open + 1;
+      while (start < close) {
+        const std::size_t end = std::min(text.find(',', start), close);
+        RawValue item;
+        item.kind = RawValue::Kind::Scalar;
+        item.where = raw.where;
+        const std::string part = text.substr(start, end - start);
+        const auto b = part.find_first_not_of(" \t"), e = part.find_last_not_of(" \t");
+        item.scalar = b == std::string::npos ? "" : part.substr(b, e - b + 1);
+        if (!item.scalar.empty() || end < close) list.items.push_back(item);
+        start = end + 1;
+      }
+      return convert(list, spec, node, out);
+    }
     if (spec.type == ParamType::RealList) {
       if (raw.kind != RawValue::Kind::Sequence) {
         fail(raw.where, expected + ", e.g. [1.0, 2.0]", node);

@@ -9,8 +9,8 @@ namespace ladderflow {
 Node::~Node() = default;
 void Node::configure(const Params&) {}
 
-ProcessContext::ProcessContext(const Contract& contract, int pass, std::map<std::string, Value> inputs)
-    : contract_(contract), pass_(pass), inputs_(std::move(inputs)) {}
+ProcessContext::ProcessContext(const Contract& contract, int pass, std::map<std::string, Value> inputs, int threads)
+    : contract_(contract), pass_(pass), threads_(threads < 1 ? 1 : threads), inputs_(std::move(inputs)) {}
 
 bool ProcessContext::has_input(const std::string& port) const { return inputs_.count(port) != 0; }
 

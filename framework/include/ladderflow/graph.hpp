@@ -58,6 +58,20 @@ struct EdgeDef {
   // A feedback edge's first-pass value; present (possibly Null) exactly when
   // `feedback` is true.
   std::optional<RawValue> initial;
+  // Feedback edges only: a boolean output; when it was true at the end of a
+  // scan, the source's value is this edge's first-pass value in the next
+  // scan of a sequence (tracking), in place of `initial`.
+  std::optional<PortRef> next_scan_if;
+  SourceLocation where;
+};
+
+// `tracking:` - how a scan with a prior from the last scan runs.
+struct TrackingDef {
+  bool present = false;
+  int passes = 0;  // 0: the graph's passes
+  SourceLocation passes_where;
+  std::vector<std::pair<std::string, SourceLocation>> skip;  // node ids not run with a prior
+  std::vector<std::pair<std::string, RawValue>> params;       // graph parameters with a prior
   SourceLocation where;
 };
 
@@ -76,6 +90,7 @@ struct GraphDef {
   std::vector<NodeDef> nodes;
   std::vector<EdgeDef> edges;
   std::vector<GraphOutputDef> outputs;
+  TrackingDef tracking;
 };
 
 // Parses YAML text; `file` names it in errors. Throws GraphError listing

@@ -20,9 +20,12 @@ namespace ladderflow {
 // the executor, so a node reads them by name without checking types itself.
 class LADDERFLOW_API ProcessContext {
  public:
-  ProcessContext(const Contract& contract, int pass, std::map<std::string, Value> inputs);
+  ProcessContext(const Contract& contract, int pass, std::map<std::string, Value> inputs, int threads = 1);
 
   int pass() const { return pass_; }  // 1-based
+  // Workers the node may use inside process(). Its outputs must not depend
+  // on it: split work into a fixed partition and combine in a fixed order.
+  int threads() const { return threads_; }
   bool has_input(const std::string& port) const;
   const Value& input_value(const std::string& port) const;
 
@@ -47,6 +50,7 @@ class LADDERFLOW_API ProcessContext {
  private:
   const Contract& contract_;
   int pass_;
+  int threads_;
   std::map<std::string, Value> inputs_;
   std::map<std::string, Value> outputs_;
   std::vector<std::string> notes_;

@@ -23,7 +23,7 @@
 // A library built against another version is refused before any of its code
 // runs. (Tests override it to build a deliberately incompatible plugin.)
 #ifndef LADDERFLOW_ABI_VERSION
-#define LADDERFLOW_ABI_VERSION 1
+#define LADDERFLOW_ABI_VERSION 2
 #endif
 
 namespace ladderflow {

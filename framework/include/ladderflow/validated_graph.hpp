@@ -31,6 +31,18 @@ struct Connection {
   std::string to_port;
   bool feedback = false;
   Value initial;  // feedback edges: the first-pass value (empty: none)
+  // Feedback edges carried to the next scan (`next_scan_if`): the boolean
+  // output that must have been true at the end of the scan.
+  bool next_scan = false;
+  std::size_t condition_node = 0;
+  std::string condition_port;
+};
+
+// How a scan with a prior from the last one runs (graph key `tracking`).
+struct Tracking {
+  int passes = 0;                  // the graph's passes unless `tracking: passes`
+  std::vector<std::size_t> skip;   // nodes that do not run with a prior
+  std::map<std::string, std::string> params;  // graph parameters with a prior (as --param texts)
 };
 
 struct GraphOutput {
@@ -49,14 +61,22 @@ struct LADDERFLOW_API ValidatedGraph {
   std::vector<std::size_t> order;  // topological, feedback edges left out
   std::vector<GraphOutput> outputs;
   std::map<std::string, std::string> params;  // graph-level, after overrides
+  Tracking tracking;
 
   std::size_t node_index(const std::string& id) const;
+  // Whether some feedback edge carries a value to the next scan.
+  bool tracks() const;
 };
 
 // Checks `graph` and resolves ${name} references with its parameter
 // defaults replaced by `overrides`. Throws GraphError listing every problem.
 LADDERFLOW_API ValidatedGraph validate_graph(const GraphDef& graph, PluginRegistry& registry,
                                              const std::map<std::string, std::string>& overrides = {});
+
+// The `tracking:` block and the `next_scan_if` conditions, checked on a
+// graph whose nodes and edges are resolved (graph_tracking.cpp). Appends
+// to `problems`.
+LADDERFLOW_API void validate_tracking(const GraphDef& definition, ValidatedGraph& graph, std::vector<Diagnostic>& problems);
 
 // Up to three known names closest to `name` (edit distance), for "did you
 // mean" hints.

@@ -7,7 +7,7 @@
 
 #include "ladderflow/executor.hpp"
 
-namespace ladderflow::cli {
+namespace ladderflow {
 
 nlohmann::json value_to_json(const Value& value);
 nlohmann::json matrix_to_json(const Eigen::Matrix4d& matrix);
@@ -24,4 +24,4 @@ void write_json_atomically(const std::string& path, const nlohmann::json& json);
 // Fails early (UsageError) when the result could not be written later.
 void check_output_path(const std::string& path);
 
-}  // namespace ladderflow::cli
+}  // namespace ladderflow

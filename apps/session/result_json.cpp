@@ -9,7 +9,7 @@
 
 namespace fs = std::filesystem;
 
-namespace ladderflow::cli {
+namespace ladderflow {
 
 nlohmann::json matrix_to_json(const Eigen::Matrix4d& matrix) {
   nlohmann::json rows = nlohmann::json::array();
@@ -128,4 +128,4 @@ void write_json_atomically(const std::string& path, const nlohmann::json& json) 
   }
 }
 
-}  // namespace ladderflow::cli
+}  // namespace ladderflow

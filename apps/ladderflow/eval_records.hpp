@@ -1,0 +1,56 @@
+// The scans an evaluation runs and the record of each run: one JSON object
+// per (scan, repeat, graph), as eval writes it to its JSON-lines file the
+// moment the run ends, and as summaries, `--resume` and `--merge` read it
+// back (docs/evaluation.md, "Run records").
+#pragma once
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "session.hpp"
+
+namespace ladderflow::cli {
+
+// One scan of a scene folder and what its truth file says.
+struct EvalScene {
+  std::size_t index = 0;  // in the whole set, sorted by truth file name (shards keep it)
+  std::string truth_path;
+  std::string sequence;  // tracking: the folder of the sequence; empty otherwise
+  std::string name, scan, model_file;
+  nlohmann::json truth;
+  bool has_ladder = false;
+  Eigen::Vector3d gravity_sensor = Eigen::Vector3d(0, 0, -1);
+  double tilt_deg = 0;
+  std::string sensor_type = "line_scanner";
+  std::string mounting = "none";  // of the first ladder: free, fixed; none without a ladder
+  std::string wall = "none";
+  std::string error;  // the truth file could not be read: the run is recorded as failed
+};
+
+// DIR/*.truth.json sorted by name; with `sequences`, DIR itself when it
+// holds truth files, else each subfolder that does (a sequence each, in
+// name order). Throws UsageError when there is none.
+std::vector<EvalScene> list_scenes(const std::string& dir, bool sequences);
+
+// The graph parameters of one run: `scene`, `seed` (base + repeat), the
+// scan's own `model`, and with `gravity_from_truth` its true gravity.
+ParamMap run_params(const EvalScene& scene, const ParamMap& base, int base_seed, int repeat, bool gravity_from_truth);
+
+// The record of a run that gave a result, scored against the truth.
+nlohmann::json score_run(const EvalScene& scene, const ScanOutcome& outcome, std::size_t graph_index,
+                         const std::string& graph_path, int repeat);
+// The record of a run whose graph (or truth file) failed.
+nlohmann::json failed_run(const EvalScene& scene, std::size_t graph_index, const std::string& graph_path, int repeat,
+                          const std::string& error);
+
+// Records in the order one uninterrupted, unsharded run writes them.
+void sort_records(std::vector<nlohmann::json>& records);
+// The key that names a run in a record set: scene index, repeat, graph.
+std::string record_key(const nlohmann::json& record);
+
+// A graph parameter's text for a direction: "[x, y, z]".
+std::string vector_text(const Eigen::Vector3d& v);
+
+}  // namespace ladderflow::cli

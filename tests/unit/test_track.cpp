@@ -1,0 +1,143 @@
+// Tracking with graphs/ladder.yaml over a short walk toward a ladder: the
+// first scan is detected from scratch, each later one starts from the last
+// confirmed pose without the global search, a scan without the ladder
+// loses the track, and the next scan with it finds it again. Poses are
+// checked against the simulator's truth.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "../support/test_support.hpp"
+#include "pose_metrics.hpp"
+#include "result_json.hpp"
+#include "session.hpp"
+
+namespace fs = std::filesystem;
+using namespace ladderflow;
+using ladderflow::test::run_cli;
+
+namespace {
+
+// Frame k of a walk: the sensor 0.15 m nearer and turned 1.5 deg further
+// each frame (the simulator keeps the sensor at the origin, so the room
+// moves), with a sway of 2 deg in pitch.
+std::string frame_yaml(int k, bool ladder) {
+  std::string yaml = "name: walk_" + std::to_string(k) + "\nseed: " + std::to_string(10 + k) +
+                     "\nsensor: {height_m: 1.2, noise_sigma_m: 0.01, yaw_deg: " + std::to_string(1.5 * k) +
+                     ", pitch_deg: " + std::to_string(k % 2 ? 2.0 : -1.0) +
+                     "}\nroom: {x_m: [-2.5, 4.5], y_m: [-3.0, 3.0], wall_height_m: 3.2}\n"
+                     "objects:\n  - {type: drum, center_m: [2.6, 1.3], radius_m: 0.29, height_m: 0.88}\n"
+                     "  - {type: box, center_m: [3.9, 0.1, 0.6], size_m: [0.8, 1.2, 1.2]}\n";
+  if (ladder)
+    yaml += "ladders:\n  - {position_m: [" + std::to_string(2.9 - 0.15 * k) + ", " + std::to_string(0.04 * k) +
+            "], yaw_deg: 90, lean_deg: 0}\n";
+  return yaml;
+}
+
+// frame_0 ... frame_{n-1}; the frames in `empty` have no ladder.
+std::string make_walk(const std::string& name, int n, const std::set<int>& empty = {}) {
+  const std::string dir = ladderflow::test::temporary_dir(name);
+  std::string files;
+  for (int k = 0; k < n; ++k) {
+    const std::string path = dir + "/frame_" + std::to_string(k) + ".yaml";
+    std::ofstream(path) << frame_yaml(k, !empty.count(k));
+    files += " " + path;
+  }
+  const auto r = run_cli("simulate" + files + " --out " + dir);
+  EXPECT_EQ(r.status, 0) << r.output;
+  return dir;
+}
+
+eval::PoseError error_against_truth(const nlohmann::json& result, const std::string& truth_path) {
+  std::ifstream in(truth_path);
+  const auto truth = nlohmann::json::parse(in);
+  Eigen::Matrix4d half = Eigen::Matrix4d::Identity();
+  half(0, 0) = half(1, 1) = -1;
+  return eval::pose_error(matrix_from_json(result["T_sensor_model"]), matrix_from_json(truth["ladders"][0]["T_sensor_model"]),
+                          {Eigen::Matrix4d::Identity(), half});
+}
+
+std::string ladder_graph() { return ladderflow::test::source_dir() + "/graphs/ladder.yaml"; }
+
+}  // namespace
+
+TEST(Tracking, ConfirmedPriorsSkipTheGlobalSearchAndStayRight) {
+  const std::string dir = make_walk("track_walk", 4);
+  Session session(ladder_graph(), {}, {{}, 1, {}});
+  ASSERT_TRUE(session.graph().tracks());
+  for (int k = 0; k < 4; ++k) {
+    const std::string frame = dir + "/walk_" + std::to_string(k);
+    const ScanOutcome outcome = session.track({{"scene", frame + ".pcd"}});
+    const auto& track = outcome.json["track"];
+    ASSERT_TRUE(outcome.json["found"].get<bool>()) << "frame " << k << ": " << outcome.json["outputs"]["reason"];
+    const auto error = error_against_truth(outcome.json, frame + ".truth.json");
+    EXPECT_TRUE(eval::is_success(error)) << "frame " << k << ": " << error.position_m << " m, " << error.rotation_deg << " deg";
+    EXPECT_EQ(track["prior"].get<bool>(), k > 0) << k;
+    EXPECT_EQ(track["confirmed"].get<bool>(), k > 0) << k;
+    EXPECT_FALSE(track["redetected"].get<bool>());
+    const std::size_t hypotheses = outcome.graph->node_index("hypotheses");
+    if (k > 0) {
+      EXPECT_EQ(outcome.result.passes.size(), 1u);
+      EXPECT_TRUE(outcome.result.passes[0].runs[hypotheses].skipped);
+    } else {
+      EXPECT_EQ(outcome.result.passes.size(), 2u);
+      EXPECT_FALSE(outcome.result.passes[0].runs[hypotheses].skipped);
+    }
+  }
+}
+
+TEST(Tracking, ALostTrackIsDetectedAgainOnTheNextScanWithTheLadder) {
+  const std::string dir = make_walk("track_lost", 4, {2});
+  Session session(ladder_graph(), {}, {{}, 1, {}});
+  std::vector<nlohmann::json> results;
+  for (int k = 0; k < 4; ++k) results.push_back(session.track({{"scene", dir + "/walk_" + std::to_string(k) + ".pcd"}}).json);
+  EXPECT_TRUE(results[1]["track"]["confirmed"].get<bool>());
+  // No ladder in frame 2: the prior is not confirmed, the scan is searched
+  // from scratch, and nothing is found.
+  EXPECT_TRUE(results[2]["track"]["prior"].get<bool>());
+  EXPECT_FALSE(results[2]["track"]["confirmed"].get<bool>());
+  EXPECT_TRUE(results[2]["track"]["redetected"].get<bool>());
+  EXPECT_FALSE(results[2]["found"].get<bool>());
+  // Frame 3 starts without a prior and finds the ladder again.
+  EXPECT_FALSE(results[3]["track"]["prior"].get<bool>());
+  ASSERT_TRUE(results[3]["found"].get<bool>());
+  EXPECT_TRUE(eval::is_success(error_against_truth(results[3], dir + "/walk_3.truth.json")));
+}
+
+TEST(Tracking, TheTrackCommandWritesALinePerScanAsItGoes) {
+  const std::string dir = make_walk("track_cli", 3);
+  const std::string out = dir + "/track.jsonl";
+  auto r = run_cli("track " + ladder_graph() + " --scenes " + dir + " --threads 1 --output " + out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream in(out);
+  std::vector<nlohmann::json> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(nlohmann::json::parse(line));
+  ASSERT_EQ(lines.size(), 3u);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(lines[k]["scene"], dir + "/walk_" + std::to_string(k) + ".pcd");
+    ASSERT_TRUE(lines[k]["found"].get<bool>());
+    EXPECT_TRUE(eval::is_success(error_against_truth(lines[k], dir + "/walk_" + std::to_string(k) + ".truth.json")));
+  }
+  EXPECT_TRUE(lines[2]["track"]["confirmed"].get<bool>());
+
+  // Files in the order given; a missing one gets its line with the error,
+  // the next starts afresh, and the status says a scan failed.
+  r = run_cli("track " + ladder_graph() + " --scenes " + dir + "/walk_1.pcd " + dir + "/gone.pcd " + dir +
+              "/walk_0.pcd --output " + out);
+  EXPECT_EQ(r.status, 1) << r.output;
+  std::ifstream again(out);
+  lines.clear();
+  for (std::string line; std::getline(again, line);) lines.push_back(nlohmann::json::parse(line));
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_NE(lines[1]["error"].get<std::string>().find(dir + "/gone.pcd"), std::string::npos) << lines[1];
+  EXPECT_FALSE(lines[2]["track"]["prior"].get<bool>());
+  EXPECT_TRUE(lines[2]["found"].get<bool>());
+
+  r = run_cli("track " + ladder_graph() + " --scenes " + dir);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("track needs --output OUT.jsonl"), std::string::npos) << r.output;
+  r = run_cli("track " + ladder_graph() + " --scenes " + dir + "/none --output " + out);
+  EXPECT_EQ(r.status, 1);
+}
