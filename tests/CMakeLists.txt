@@ -25,6 +25,7 @@ add_executable(ladderflow_tests
   unit/test_session.cpp
   unit/test_eval_runs.cpp
   unit/test_track.cpp
+  unit/test_eval_report.cpp
   # PCL-free, checked against what PCL reads (through io.read_cloud).
   ${PROJECT_SOURCE_DIR}/plugins/io/ply_file.cpp
   unit/test_geometry_plugins.cpp
@@ -39,6 +40,8 @@ add_executable(ladderflow_tests
   graphs/test_ladder_attitudes.cpp)
 target_link_libraries(ladderflow_tests PRIVATE ladderflow_session ladderflow_framework ladderflow_simulation
   ladderflow_evaluation GTest::gtest_main nlohmann_json::nlohmann_json)
+# eval --report's writer and scene facts, from the CLI's sources.
+target_link_libraries(ladderflow_tests PRIVATE ladderflow_eval_report)
 target_compile_definitions(ladderflow_tests PRIVATE
   LADDERFLOW_CLI="$<TARGET_FILE:ladderflow>"
   LADDERFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
