@@ -36,6 +36,8 @@ add_executable(ladderflow_tests
   simulation/test_simulation.cpp
   simulation/test_sensor_attitudes.cpp
   simulation/test_simulation_cli.cpp
+  simulation/test_sequences.cpp
+  simulation/test_sequences_cli.cpp
   graphs/test_ladder_graphs.cpp
   graphs/test_ladder_attitudes.cpp)
 target_link_libraries(ladderflow_tests PRIVATE ladderflow_session ladderflow_framework ladderflow_simulation

@@ -16,6 +16,8 @@ int command_simulate(const Args& args) {
                  "lidar) and writes DIR/NAME.pcd (sensor frame) and DIR/NAME.truth.json (the sensor,\n"
                  "its gravity direction and tilt, T_sensor_model and the mounting of each ladder),\n"
                  "and DIR/NAME.model.stl for a ladder that is not the default model.\n"
+                 "A scene with a `sequence:` (a walking, turning, swaying sensor) gives one scan\n"
+                 "and truth a frame: DIR/NAME_f000.pcd, DIR/NAME_f000.truth.json, ... in time order.\n"
                  "--seed replaces the scenes' own seeds (noise and mixed pixels).\n";
     return line.flag("help") ? 0 : 2;
   }
@@ -34,6 +36,12 @@ int command_simulate(const Args& args) {
       throw UsageError(e.what());
     }
     if (seed >= 0) scene.seed = static_cast<std::uint64_t>(seed);
+    if (scene.sequence) {
+      write_sequence_files(registry, scene, out, path, [](const ScanFiles& files, const sim::Scan& scan) {
+        std::cerr << files.scan << ": " << scan.cloud.size() << " points\n";
+      });
+      continue;
+    }
     const auto scan = sim::simulate_scan(scene);
     const auto files = write_scan_files(registry, scene, scan, out, path);
     std::cerr << files.scan << ": " << scan.cloud.size() << " points\n";

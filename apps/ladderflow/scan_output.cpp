@@ -4,6 +4,7 @@
 
 #include "ladderflow/single_node.hpp"
 #include "result_json.hpp"
+#include "sequence.hpp"
 
 namespace ladderflow::cli {
 
@@ -50,7 +51,7 @@ nlohmann::json model_json(const sim::LadderSpec& s) {
 }  // namespace
 
 ScanFiles write_scan_files(PluginRegistry& registry, const sim::Scene& scene, const sim::Scan& scan,
-                           const std::string& out_dir, const std::string& scene_file) {
+                           const std::string& out_dir, const std::string& scene_file, const SequenceFrameInfo* frame) {
   ScanFiles files{out_dir + "/" + scene.name + ".pcd", out_dir + "/" + scene.name + ".truth.json", {}};
   Params params;
   params.set("path", files.scan);
@@ -67,6 +68,12 @@ ScanFiles write_scan_files(PluginRegistry& registry, const sim::Scene& scene, co
   truth["gravity_sensor"] = {gravity.x(), gravity.y(), gravity.z()};
   truth["tilt_deg"] = scene.tilt_deg();
   truth["T_floor_sensor"] = matrix_to_json(scene.floor_sensor().matrix());
+  if (frame)
+    truth["sequence"] = {{"name", frame->name},
+                         {"frame", frame->frame},
+                         {"frames", frame->frames},
+                         {"time_s", frame->frame / frame->rate_hz},
+                         {"rate_hz", frame->rate_hz}};
   nlohmann::json ladders = nlohmann::json::array();
   for (std::size_t i = 0; i < scene.ladders.size(); ++i) {
     const auto& l = scene.ladders[i];
@@ -83,9 +90,9 @@ ScanFiles write_scan_files(PluginRegistry& registry, const sim::Scene& scene, co
       z_high = std::max(z_high, z);
     }
     // Along the floor from below the sensor to the foot, whatever the
-    // sensor's attitude.
+    // sensor's attitude (a sequence's sensor walks away from the origin).
     nlohmann::json ladder{{"T_sensor_model", matrix_to_json(scan.T_sensor_model[i])},
-                          {"distance_m", std::hypot(l.x_m, l.y_m)},
+                          {"distance_m", std::hypot(l.x_m - scene.sensor.x_m, l.y_m - scene.sensor.y_m)},
                           {"yaw_deg", l.yaw_deg},
                           {"lean_deg", l.lean_deg},
                           {"mounting", sim::mounting_name(l.mounting)},
@@ -99,15 +106,34 @@ ScanFiles write_scan_files(PluginRegistry& registry, const sim::Scene& scene, co
       ladder["wall_radius_m"] = l.wall_radius_m;
     }
     if (!is_default_model(l.spec)) {
-      const std::string model_file = scene.name + (i ? ".ladder" + std::to_string(i) : "") + ".model.stl";
-      sim::write_binary_stl(out_dir + "/" + model_file, sim::triangulate(sim::ladder_primitives(l.spec)));
+      // Every frame of a sequence sees the same ladder: one model for all.
+      const std::string stem = frame ? frame->name : scene.name;
+      const std::string model_file = stem + (i ? ".ladder" + std::to_string(i) : "") + ".model.stl";
+      if (!frame || frame->frame == 0) {
+        sim::write_binary_stl(out_dir + "/" + model_file, sim::triangulate(sim::ladder_primitives(l.spec)));
+        files.models.push_back(out_dir + "/" + model_file);
+      }
       ladder["model_file"] = model_file;
-      files.models.push_back(out_dir + "/" + model_file);
     }
     ladders.push_back(ladder);
   }
   truth["ladders"] = ladders;
   write_json_atomically(files.truth, truth);
+  return files;
+}
+
+std::vector<ScanFiles> write_sequence_files(PluginRegistry& registry, const sim::Scene& scene,
+                                            const std::string& out_dir, const std::string& scene_file,
+                                            const std::function<void(const ScanFiles&, const sim::Scan&)>& written) {
+  const sim::SequenceSpec& q = scene.sequence.value();
+  std::vector<ScanFiles> files;
+  for (int k = 0; k < q.frames; ++k) {
+    const sim::Scene frame_scene = sim::sequence_frame(scene, k);
+    const sim::Scan scan = sim::simulate_scan(frame_scene);
+    const SequenceFrameInfo info{scene.name, k, q.frames, q.rate_hz};
+    files.push_back(write_scan_files(registry, frame_scene, scan, out_dir, scene_file, &info));
+    if (written) written(files.back(), scan);
+  }
   return files;
 }
 

@@ -30,7 +30,7 @@ class SceneReader : public SceneYaml {
                                ": YAML syntax error: " + e.msg);
     }
     if (!root.IsMap()) fail(root, "a scene is a YAML map (name, seed, sensor, room, objects, ladders)");
-    check_keys(root, {"name", "seed", "sensor", "room", "objects", "ladders", "doc"}, "the scene");
+    check_keys(root, {"name", "seed", "sensor", "room", "objects", "ladders", "sequence", "doc"}, "the scene");
     Scene scene;
     scene.name = root["name"] ? SceneYaml::text(root["name"], "name") : "";
     if (root["seed"]) {
@@ -40,6 +40,8 @@ class SceneReader : public SceneYaml {
       scene.seed = static_cast<std::uint64_t>(seed);
     }
     if (root["sensor"]) read_sensor(*this, root["sensor"], scene.sensor);
+    // After the sensor: the sway's bob is checked against its height.
+    if (root["sequence"]) scene.sequence = read_sequence(*this, root["sequence"], scene.sensor);
     if (root["room"]) read_room(root["room"], scene);
     if (root["objects"]) {
       if (!root["objects"].IsSequence()) fail(root["objects"], "'objects' must be a list");
@@ -255,7 +257,7 @@ Eigen::Isometry3d LadderPlacement::floor_model() const {
 
 Eigen::Isometry3d Scene::floor_sensor() const {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.translation() = Eigen::Vector3d(0, 0, sensor.height_m);
+  T.translation() = Eigen::Vector3d(sensor.x_m, sensor.y_m, sensor.height_m);
   // With roll and yaw 0 the two extra factors are exact identities, so a
   // level or only pitched sensor casts the same rays, bit for bit, as
   // before they existed.

@@ -4,6 +4,7 @@
 // docs/simulation.md).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,11 @@ struct SensorSpec {
   double roll_deg = 0.0;   // left side up is positive; 180 is upside down
   double pitch_deg = 0.0;  // nose down is positive
   double yaw_deg = 0.0;    // nose left is positive
+  // Where on the floor. Not in the scene's `sensor:`, whose floor frame
+  // has its origin below the sensor: a sequence's frames move the sensor
+  // away from that origin (sequence.hpp).
+  double x_m = 0.0;
+  double y_m = 0.0;
 
   // Line scanner: a 2D line (270 deg at 0.25 deg, 1081 beams) turned about x.
   double fov_deg = 270.0;         // of one line
@@ -82,12 +88,43 @@ struct LadderPlacement {
   Eigen::Isometry3d floor_model() const;
 };
 
+// A scene's `sequence:`: scans of the same world at `rate_hz` from a
+// sensor that walks, turns and sways, starting from the scene's `sensor:`
+// pose (docs/simulation.md). Angles in degrees, as in the YAML.
+struct SequenceSpec {
+  double rate_hz = 10.0;
+  int frames = 30;  // frame k is taken at k / rate_hz seconds
+
+  // The walk, in a straight line from the floor origin: to `end_m`,
+  // reached at the last frame, or at `speed_m_s` along `heading_deg`
+  // (the sensor's starting yaw when not given).
+  bool walk_to_end = false;
+  double end_x_m = 0.0, end_y_m = 0.0;
+  double speed_m_s = 0.0;
+  std::optional<double> heading_deg;
+
+  // The turn about the vertical: at `yaw_rate_deg_s`, or evenly to
+  // `end_yaw_deg` at the last frame; and on top of it a look away, by
+  // `away_deg` from `away_start_s`, turning for `away_turn_s`, holding for
+  // `away_hold_s`, turning back for `away_turn_s`.
+  double yaw_rate_deg_s = 0.0;
+  std::optional<double> end_yaw_deg;
+  double away_deg = 0.0, away_start_s = 0.0, away_turn_s = 0.5, away_hold_s = 0.0;
+
+  // A head's sway: sines of these amplitudes (peak) and frequencies, zero
+  // at the first frame, added to the pitch, the roll and the height.
+  double sway_pitch_deg = 0.0, sway_pitch_hz = 0.0;
+  double sway_roll_deg = 0.0, sway_roll_hz = 0.0;
+  double bob_m = 0.0, bob_hz = 0.0;
+};
+
 struct Scene {
   std::string name;
   std::uint64_t seed = 1;
   SensorSpec sensor;
   std::vector<SceneObject> objects;  // without the ladders and what holds them
   std::vector<LadderPlacement> ladders;
+  std::optional<SequenceSpec> sequence;  // a sequence of scans rather than one
 
   Eigen::Isometry3d floor_sensor() const;  // sensor pose in the floor frame
   // The unit direction of gravity in the sensor frame.

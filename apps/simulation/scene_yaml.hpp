@@ -1,6 +1,6 @@
 // Reading scene YAML with errors that name the file, line and column: the
 // checks every section shares, and the readers of the sections that have
-// their own files (sensor, ladders).
+// their own files (sensor, ladders, sequence).
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -34,6 +34,9 @@ class SceneYaml {
 };
 
 void read_sensor(const SceneYaml& yaml, const YAML::Node& node, SensorSpec& sensor);
+
+// `sensor` is the scene's, read before: the start of the sequence.
+SequenceSpec read_sequence(const SceneYaml& yaml, const YAML::Node& node, const SensorSpec& sensor);
 
 // `objects` are the scene's solids read so far: a ladder fixed to a round
 // wall is put on the nearest of them.
