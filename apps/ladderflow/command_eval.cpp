@@ -15,6 +15,7 @@
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "eval_records.hpp"
+#include "eval_report.hpp"
 #include "eval_summary.hpp"
 #include "ladderflow/errors.hpp"
 #include "result_json.hpp"
@@ -29,8 +30,8 @@ namespace {
 const char* kHelp =
     "usage: ladderflow eval GRAPH.yaml [GRAPH.yaml]... --scenes DIR [--param NAME=VALUE]... [--repeat N]\n"
     "                      [--gravity truth] [--track] [--output FILE.json] [--runs FILE.jsonl] [--resume]\n"
-    "                      [--shard I/N] [--paper-table] [--threads N] [--quiet]\n"
-    "       ladderflow eval --merge A.json B.json... --output ALL.json\n"
+    "                      [--shard I/N] [--report DIR] [--paper-table] [--threads N] [--quiet]\n"
+    "       ladderflow eval --merge A.json B.json... --output ALL.json [--report DIR]\n"
     "Runs the graph on every DIR/*.truth.json scan (parameter `scene` set to its scan,\n"
     "`seed` to the base seed + repeat, `model` to the scan's own ladder model when its\n"
     "truth names one; with --gravity truth, `gravity` to the truth's gravity direction\n"
@@ -46,6 +47,8 @@ const char* kHelp =
     "  --resume       carry on from --runs: the runs recorded there are not run again\n"
     "  --shard I/N    only the I-th (0 to N-1) of N slices of the set (sequences stay whole)\n"
     "  --merge        join shard summaries into the summary of the whole set\n"
+    "  --report DIR   PNG plots (success by distance, view angle, noise; error distributions;\n"
+    "                 time per node) and DIR/report.md with the summary table\n"
     "Exit status: 0, 1 when a run failed (recorded; the others ran), 2 usage, 130 interrupted.\n";
 
 struct Shard {
@@ -133,11 +136,29 @@ void print_run_line(const nlohmann::json& r, std::size_t graphs) {
   std::fflush(stdout);
 }
 
-int merge_summaries(const CommandLine& line) {
+std::string command_text(const Args& args) {
+  std::string text = "ladderflow eval";
+  for (const auto& arg : args) text += " " + arg;
+  return text;
+}
+
+void write_report(const std::string& dir, const nlohmann::json& summary, const Args& args) {
+  if (dir.empty()) return;
+  std::vector<nlohmann::json> summaries;
+  if (summary.contains("graphs"))
+    for (const auto& g : summary["graphs"]) summaries.push_back(g);
+  else
+    summaries.push_back(summary);
+  write_eval_report(dir, summaries, command_text(args));
+}
+
+int merge_summaries(const CommandLine& line, const Args& args) {
   const std::string output = line.option("output");
   if (output.empty()) throw UsageError("eval --merge needs --output ALL.json");
   check_output_path(output);
   if (line.positionals.empty()) throw UsageError("eval --merge takes the shards' summary files");
+  const std::string report = line.option("report");
+  if (!report.empty()) check_report_dir(report);
   std::vector<std::string> graphs;
   std::string scenes;
   int repeats = 1;
@@ -179,6 +200,7 @@ int merge_summaries(const CommandLine& line) {
     std::fprintf(stderr, "ladderflow eval --merge: %zu of %zu runs merged; some shards are missing or incomplete\n",
                  records.size(), planned);
   write_json_atomically(output, merged);
+  write_report(report, merged, args);
   return 0;
 }
 
@@ -186,13 +208,13 @@ int merge_summaries(const CommandLine& line) {
 
 int command_eval(const Args& args) {
   const auto line = parse_command_line(
-      args, {"scenes", "param", "repeat", "output", "threads", "gravity", "plugin-path", "runs", "shard"},
+      args, {"scenes", "param", "repeat", "output", "threads", "gravity", "plugin-path", "runs", "shard", "report"},
       {"help", "paper-table", "quiet", "resume", "merge", "track"});
   if (line.flag("help")) {
     std::cout << kHelp;
     return 0;
   }
-  if (line.flag("merge")) return merge_summaries(line);
+  if (line.flag("merge")) return merge_summaries(line, args);
   if (line.positionals.empty() || line.option("scenes").empty())
     throw UsageError(std::string("eval takes one or more graphs and --scenes DIR\n") + kHelp);
   const std::vector<std::string>& graph_paths = line.positionals;
@@ -208,6 +230,8 @@ int command_eval(const Args& args) {
   if (!runs_path.empty()) check_output_path(runs_path);
   if (line.flag("resume") && runs_path.empty()) throw UsageError("--resume needs the runs file: --runs FILE.jsonl or --output");
   const Shard shard = parse_shard(line.option("shard", "0/1"));
+  const std::string report = line.option("report");
+  if (!report.empty()) check_report_dir(report);
 
   auto params = line.graph_params();
   const std::string gravity = line.option("gravity");
@@ -315,6 +339,7 @@ int command_eval(const Args& args) {
                  runs_path.empty() ? "" : ", carry on with --resume: ", runs_path.c_str());
   }
   if (!output.empty()) write_json_atomically(output, summary);
+  write_report(report, summary, args);
   if (interrupted) return kInterruptedStatus;
   return failed ? 1 : 0;
 }

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "eval_scene_facts.hpp"
 #include "ladderflow/errors.hpp"
 #include "pose_metrics.hpp"
 #include "result_json.hpp"
@@ -98,6 +99,11 @@ nlohmann::json base_record(const EvalScene& scene, std::size_t graph_index, cons
                    {"mounting", scene.mounting},
                    {"wall", scene.wall}};
   if (!scene.sequence.empty()) r["sequence"] = scene.sequence;
+  // Distance, view angle and noise, for the breakdowns and --report.
+  if (scene.error.empty()) {
+    const nlohmann::json facts = scene_facts(scene.truth);
+    for (const auto& fact : facts.items()) r[fact.key()] = fact.value();
+  }
   return r;
 }
 
