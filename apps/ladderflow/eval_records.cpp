@@ -112,18 +112,17 @@ nlohmann::json base_record(const EvalScene& scene, std::size_t graph_index, cons
 std::vector<EvalScene> list_scenes(const std::string& dir, bool sequences) {
   std::vector<std::pair<std::string, fs::path>> found;  // sequence, truth file
   for (const auto& truth : truth_files(dir)) found.emplace_back(sequences ? dir : "", truth);
-  if (sequences && found.empty()) {
+  if (found.empty()) {  // a folder of sequence folders
     std::vector<fs::path> folders;
     std::error_code ec;
     for (const auto& entry : fs::directory_iterator(dir, ec))
       if (entry.is_directory()) folders.push_back(entry.path());
     std::sort(folders.begin(), folders.end());
     for (const auto& folder : folders)
-      for (const auto& truth : truth_files(folder)) found.emplace_back(folder.string(), truth);
+      for (const auto& truth : truth_files(folder)) found.emplace_back(sequences ? folder.string() : "", truth);
   }
   if (found.empty())
-    throw UsageError(dir + (sequences ? ": no *.truth.json files, nor folders of them (make them with ladderflow simulate)"
-                                      : ": no *.truth.json files (make them with ladderflow simulate)"));
+    throw UsageError(dir + ": no *.truth.json files (make them with ladderflow simulate)");
   std::vector<EvalScene> scenes;
   for (const auto& entry : found) {
     EvalScene scene = read_scene(entry.second);

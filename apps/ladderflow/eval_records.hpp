@@ -29,9 +29,9 @@ struct EvalScene {
   std::string error;  // the truth file could not be read: the run is recorded as failed
 };
 
-// DIR/*.truth.json sorted by name; with `sequences`, DIR itself when it
-// holds truth files, else each subfolder that does (a sequence each, in
-// name order). Throws UsageError when there is none.
+// DIR/*.truth.json sorted by name, or when DIR holds none, those of each
+// of its folders in name order (a folder of sequences); with `sequences`
+// each folder is a sequence. Throws UsageError when there is none.
 std::vector<EvalScene> list_scenes(const std::string& dir, bool sequences);
 
 // The graph parameters of one run: `scene`, `seed` (base + repeat), the
