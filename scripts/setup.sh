@@ -10,6 +10,7 @@ packages=(
   libpcl-dev libeigen3-dev libboost-dev libboost-filesystem-dev
   libyaml-cpp-dev nlohmann-json3-dev libcairo2-dev
   libgtest-dev libbenchmark-dev
+  python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -70,6 +70,16 @@ target_compile_definitions(ladderflow_plugin_internal_tests PRIVATE ${PCL_DEFINI
 target_link_libraries(ladderflow_plugin_internal_tests PRIVATE ladderflow_framework ${PCL_LIBRARIES} GTest::gtest_main)
 gtest_discover_tests(ladderflow_plugin_internal_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 
+# The Python module's tests (tests/python, pytest), when apps/python found
+# Python 3 and pybind11 and built the module.
+if(TARGET ladderflow_python)
+  add_test(NAME PythonModule COMMAND ${LADDERFLOW_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(PythonModule PROPERTIES TIMEOUT 900 ENVIRONMENT
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;LADDERFLOW_SOURCE_DIR=${PROJECT_SOURCE_DIR};LADDERFLOW_BUILD_DIR=${PROJECT_BINARY_DIR};LADDERFLOW_CMAKE=${CMAKE_COMMAND}")
+else()
+  message(STATUS "tests/python is not registered: the Python module is not built")
+endif()
+
 # issue #10's faster building blocks against the PCL routines they replace.
 add_executable(ladderflow_speed_internal_tests unit/test_radius_grid.cpp)
 target_include_directories(ladderflow_speed_internal_tests PRIVATE ${PCL_INCLUDE_DIRS})
