@@ -8,6 +8,8 @@ add_library(ladderflow_framework SHARED
   src/plugin_registry.cpp
   src/graph_parser.cpp
   src/graph_validator.cpp
+  src/graph_params.cpp
+  src/nearest_names.cpp
   src/graph_tracking.cpp
   src/executor.cpp
   src/single_node.cpp

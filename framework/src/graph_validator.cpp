@@ -1,13 +1,10 @@
 // GraphDef + node contracts -> ValidatedGraph, or every problem at once.
+// Here: the node types, the edges and their ports, the graph outputs and
+// the execution order; the parameters are resolved by graph_params.cpp.
 #include <algorithm>
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
-#include <filesystem>
-#include <functional>
 #include <set>
 
-#include "ladderflow/validated_graph.hpp"
+#include "graph_params.hpp"
 
 namespace ladderflow {
 
@@ -19,201 +16,35 @@ std::size_t ValidatedGraph::node_index(const std::string& id) const {
 
 namespace {
 
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
-std::string did_you_mean(const std::string& name, const std::vector<std::string>& known) {
-  const auto near = nearest_names(name, known);
-  if (near.empty()) return "";
-  std::string out = " (did you mean ";
-  for (std::size_t i = 0; i < near.size(); ++i) out += (i ? i + 1 == near.size() ? " or '" : ", '" : "'") + near[i] + "'";
-  return out + "?)";
-}
-
-bool parse_real(const std::string& text, double& out) {
-  if (text.empty()) return false;
-  char* end = nullptr;
-  errno = 0;
-  out = std::strtod(text.c_str(), &end);
-  return errno == 0 && end == text.c_str() + text.size() && std::isfinite(out);
-}
-
-bool parse_integer(const std::string& text, std::int64_t& out) {
-  if (text.empty()) return false;
-  char* end = nullptr;
-  errno = 0;
-  out = std::strtoll(text.c_str(), &end, 10);
-  return errno == 0 && end == text.c_str() + text.size();
-}
-
-bool parse_boolean(const std::string& text, bool& out) {
-  if (text == "true" || text == "True") return out = true, true;
-  if (text == "false" || text == "False") return out = false, true;
-  return false;
-}
+using validation::did_you_mean;
+using validation::parse_boolean;
+using validation::parse_integer;
+using validation::parse_real;
 
 class Validator {
  public:
   Validator(const GraphDef& graph, PluginRegistry& registry, const std::map<std::string, std::string>& overrides)
-      : graph_(graph), registry_(registry), overrides_(overrides) {}
+      : graph_(graph), registry_(registry), problems_{graph.file, {}},
+        params_(graph, overrides, result_.params, problems_) {}
 
   ValidatedGraph run() {
     result_.file = graph_.file;
     result_.name = graph_.name;
     result_.passes = graph_.passes;
-    resolve_graph_params();
+    params_.resolve();
     resolve_nodes();
     resolve_edges();
     check_inputs_fed();
     resolve_outputs();
-    if (diagnostics_.empty()) validate_tracking(graph_, result_, diagnostics_);
-    if (diagnostics_.empty()) order_nodes();
-    if (!diagnostics_.empty()) throw GraphError(diagnostics_);
+    if (problems_.list.empty()) validate_tracking(graph_, result_, problems_.list);
+    if (problems_.list.empty()) order_nodes();
+    if (!problems_.list.empty()) throw GraphError(problems_.list);
     return std::move(result_);
   }
 
  private:
   void fail(const SourceLocation& where, std::string message, std::string node = "") {
-    SourceLocation located = where;
-    if (located.file.empty()) located.file = graph_.file;
-    diagnostics_.push_back({located, std::move(node), std::move(message)});
-  }
-
-  void resolve_graph_params() {
-    // Built in: the folder of the graph file, so a graph can name files
-    // beside it whatever the working directory (${graph_dir}/../data/...).
-    const std::string graph_dir =
-        graph_.file.empty() ? "." : std::filesystem::absolute(graph_.file).parent_path().lexically_normal().string();
-    result_.params["graph_dir"] = graph_dir;
-    std::set<std::string> declared;
-    for (const auto& param : graph_.params) {
-      if (!declared.insert(param.name).second) {
-        fail(param.where, "graph parameter '" + param.name + "' is declared twice");
-        continue;
-      }
-      auto override_it = overrides_.find(param.name);
-      if (override_it != overrides_.end()) {
-        result_.params[param.name] = override_it->second;
-      } else if (param.default_value && param.default_value->kind == RawValue::Kind::Scalar) {
-        result_.params[param.name] = param.default_value->scalar;  // ${...} expanded below
-      } else if (param.default_value && param.default_value->kind == RawValue::Kind::Sequence) {
-        // A list of numbers (a gravity direction) travels as its text
-        // "[x, y, z]", as it would come from --param; the node reads it.
-        std::string text = "[";
-        bool scalars = true;
-        for (const auto& item : param.default_value->items) {
-          scalars = scalars && item.kind == RawValue::Kind::Scalar;
-          text += (text.size() > 1 ? ", " : "") + item.scalar;
-        }
-        if (scalars) result_.params[param.name] = text + "]";
-        else fail(param.where, "graph parameter '" + param.name + "' must have a single value or a flat list as its default");
-      } else if (param.default_value && param.default_value->kind != RawValue::Kind::Null) {
-        fail(param.where, "graph parameter '" + param.name + "' must have a single value or a flat list as its default");
-      } else {
-        missing_params_.insert(param.name);
-      }
-    }
-    expand_defaults();
-    std::vector<std::string> names(declared.begin(), declared.end());
-    for (const auto& entry : overrides_) {
-      if (!declared.count(entry.first))
-        fail({graph_.file, 0, 0}, "--param " + entry.first + ": the graph has no parameter '" + entry.first + "'" +
-                                      did_you_mean(entry.first, names));
-    }
-  }
-
-  // A default may name ${graph_dir} and other graph parameters: each is
-  // expanded here, once, so that an undefined name is a validation error at
-  // the default, not a path with "${...}" in it failing in the middle of a
-  // run. Values given with --param are taken as they are.
-  void expand_defaults() {
-    std::map<std::string, const GraphParamDef*> defaults;
-    for (const auto& param : graph_.params)
-      if (!overrides_.count(param.name) && result_.params.count(param.name) && param.default_value)
-        defaults.emplace(param.name, &param);
-    std::set<std::string> done, expanding;
-    std::function<void(const GraphParamDef&)> expand = [&](const GraphParamDef& param) {
-      if (done.count(param.name)) return;
-      expanding.insert(param.name);
-      const SourceLocation& where = param.default_value->where;
-      const std::string text = result_.params.at(param.name);
-      // Every default it names is final before it is put in.
-      bool cyclic = false;
-      for (std::size_t open = text.find("${"); open != std::string::npos; open = text.find("${", open + 2)) {
-        const std::size_t close = text.find('}', open);
-        if (close == std::string::npos) break;  // substitute() reports it
-        const std::string name = text.substr(open + 2, close - open - 2);
-        auto it = defaults.find(name);
-        if (it == defaults.end() || done.count(name)) continue;
-        if (!expanding.count(name)) {
-          expand(*it->second);
-        } else if (!cyclic) {
-          fail(where, "the default of graph parameter '" + param.name + "' refers to '${" + name +
-                          "}', whose default depends on it (a cycle)");
-          cyclic = true;
-        }
-      }
-      expanding.erase(param.name);
-      done.insert(param.name);
-      result_.params.erase(param.name);
-      std::string expanded;
-      if (!cyclic && substitute(text, where, "", expanded, "in the default of graph parameter '" + param.name + "'"))
-        result_.params[param.name] = expanded;
-      else
-        failed_params_.insert(param.name);  // reported once, here, not again by every node using it
-    };
-    for (const auto& entry : defaults) expand(*entry.second);
-  }
-
-  // Replaces every ${name} in `text`; false (with a diagnostic) on an
-  // undefined or unset name. `context` says where the text came from.
-  bool substitute(const std::string& text, const SourceLocation& where, const std::string& node, std::string& out,
-                  const std::string& context = "") {
-    const std::string in_context = context.empty() ? "" : " " + context;
-    out.clear();
-    std::size_t pos = 0;
-    bool ok = true;
-    while (true) {
-      const std::size_t open = text.find("${", pos);
-      if (open == std::string::npos) break;
-      const std::size_t close = text.find('}', open);
-      if (close == std::string::npos) {
-        fail(where, "unterminated '${' in '" + text + "'", node);
-        return false;
-      }
-      out += text.substr(pos, open - pos);
-      const std::string name = text.substr(open + 2, close - open - 2);
-      auto it = result_.params.find(name);
-      if (it != result_.params.end()) {
-        out += it->second;
-      } else if (failed_params_.count(name)) {
-        ok = false;  // its default's error is reported already
-      } else if (missing_params_.count(name)) {
-        fail(where, "graph parameter '" + name + "' has no default; give it with --param " + name + "=VALUE" +
-                        (context.empty() ? "" : " (named " + context + ")"), node);
-        ok = false;
-      } else {
-        std::vector<std::string> names = {"graph_dir"};
-        for (const auto& p : graph_.params) names.push_back(p.name);
-        fail(where, "undefined graph parameter '${" + name + "}'" + in_context + did_you_mean(name, names), node);
-        ok = false;
-      }
-      pos = close + 1;
-    }
-    out += text.substr(pos);
-    return ok;
+    problems_.fail(where, std::move(message), std::move(node));
   }
 
   std::vector<std::string> all_type_names() {
@@ -249,139 +80,9 @@ class Validator {
       node.id = def.id;
       node.type = type;
       node.where = def.where;
-      resolve_params(def, type->contract, node.params);
+      params_.resolve_node(def, type->contract, node.params);
       node_index_[def.id] = result_.nodes.size();
       result_.nodes.push_back(std::move(node));
-    }
-  }
-
-  bool convert(const RawValue& raw, const ParamSpec& spec, const std::string& node, ParamValue& out) {
-    const std::string expected = std::string("parameter '") + spec.name + "' expects " + param_type_name(spec.type);
-    if (spec.type == ParamType::RealList && raw.kind == RawValue::Kind::Scalar) {
-      // A graph parameter holding a list: "${distances}" -> "[0.1, 0.05]".
-      std::string text;
-      if (!substitute(raw.scalar, raw.where, node, text)) return false;
-      RawValue list;
-      list.kind = RawValue::Kind::Sequence;
-      list.where = raw.where;
-      const auto open = text.find_first_not_of(" \t"), close = text.find_last_not_of(" \t");
-      if (open == std::string::npos || text[open] != '[' || text[close] != ']') {
-        fail(raw.where, expected + ", e.g. [1.0, 2.0], got '" + text + "'", node);
-        return false;
-      }
-      std::size_t start = open + 1;
-      while (start < close) {
-        const std::size_t end = std::min(text.find(',', start), close);
-        RawValue item;
-        item.kind = RawValue::Kind::Scalar;
-        item.where = raw.where;
-        const std::string part = text.substr(start, end - start);
-        const auto b = part.find_first_not_of(" \t"), e = part.find_last_not_of(" \t");
-        item.scalar = b == std::string::npos ? "" : part.substr(b, e - b + 1);
-        if (!item.scalar.empty() || end < close) list.items.push_back(item);
-        start = end + 1;
-      }
-      return convert(list, spec, node, out);
-    }
-    if (spec.type == ParamType::RealList) {
-      if (raw.kind != RawValue::Kind::Sequence) {
-        fail(raw.where, expected + ", e.g. [1.0, 2.0]", node);
-        return false;
-      }
-      std::vector<double> list;
-      for (const auto& item : raw.items) {
-        std::string text;
-        double value = 0;
-        if (item.kind == RawValue::Kind::Scalar && !substitute(item.scalar, item.where, node, text)) return false;
-        if (item.kind != RawValue::Kind::Scalar || !parse_real(text, value)) {
-          fail(item.where, expected + ", but an element is not a number", node);
-          return false;
-        }
-        list.push_back(value);
-      }
-      if (spec.list_size && list.size() != spec.list_size) {
-        fail(raw.where, expected + " of " + std::to_string(spec.list_size) + " numbers, got " + std::to_string(list.size()), node);
-        return false;
-      }
-      out = list;
-      return true;
-    }
-    if (raw.kind != RawValue::Kind::Scalar) {
-      fail(raw.where, expected + ", not a " + (raw.kind == RawValue::Kind::Sequence ? "list" : raw.kind == RawValue::Kind::Map ? "map" : "null"), node);
-      return false;
-    }
-    std::string text;
-    if (!substitute(raw.scalar, raw.where, node, text)) return false;
-    switch (spec.type) {
-      case ParamType::Real: {
-        double value = 0;
-        if (!parse_real(text, value)) break;
-        out = value;
-        return true;
-      }
-      case ParamType::Integer: {
-        std::int64_t value = 0;
-        if (!parse_integer(text, value)) break;
-        out = value;
-        return true;
-      }
-      case ParamType::Boolean: {
-        bool value = false;
-        if (!parse_boolean(text, value)) break;
-        out = value;
-        return true;
-      }
-      case ParamType::String:
-        out = text;
-        return true;
-      case ParamType::RealList:
-        break;
-    }
-    fail(raw.where, expected + ", got '" + text + "'", node);
-    return false;
-  }
-
-  void check_range(const RawValue& raw, const ParamSpec& spec, const std::string& node, const ParamValue& value) {
-    std::vector<double> numbers;
-    if (const auto* d = std::get_if<double>(&value)) numbers.push_back(*d);
-    if (const auto* i = std::get_if<std::int64_t>(&value)) numbers.push_back(static_cast<double>(*i));
-    if (const auto* list = std::get_if<std::vector<double>>(&value)) numbers = *list;
-    for (double number : numbers) {
-      if ((spec.min && number < *spec.min) || (spec.max && number > *spec.max)) {
-        std::string range = spec.min && spec.max ? "from " + param_value_text(*spec.min) + " to " + param_value_text(*spec.max)
-                            : spec.min ? "at least " + param_value_text(*spec.min)
-                                       : "at most " + param_value_text(*spec.max);
-        fail(raw.where, "parameter '" + spec.name + "' is " + param_value_text(number) + ", out of range (" + range +
-                            (spec.unit.empty() ? "" : " " + spec.unit) + ")", node);
-        return;
-      }
-    }
-  }
-
-  void resolve_params(const NodeDef& def, const Contract& contract, Params& params) {
-    std::set<std::string> given;
-    for (const auto& entry : def.params) {
-      const ParamSpec* spec = contract.find_param(entry.first);
-      if (!spec) {
-        std::vector<std::string> names;
-        for (const auto& p : contract.params) names.push_back(p.name);
-        fail(entry.second.where, "unknown parameter '" + entry.first + "' for " + contract.type_name +
-                                     did_you_mean(entry.first, names), def.id);
-        continue;
-      }
-      if (!given.insert(entry.first).second) {
-        fail(entry.second.where, "parameter '" + entry.first + "' is given twice", def.id);
-        continue;
-      }
-      ParamValue value;
-      if (!convert(entry.second, *spec, def.id, value)) continue;
-      check_range(entry.second, *spec, def.id, value);
-      params.set(spec->name, std::move(value));
-    }
-    for (const auto& spec : contract.params) {
-      if (given.count(spec.name)) continue;
-      if (spec.default_value) params.set(spec.name, *spec.default_value);
-      else fail(def.where, "missing required parameter '" + spec.name + "' of " + contract.type_name, def.id);
     }
   }
 
@@ -594,35 +295,13 @@ class Validator {
 
   const GraphDef& graph_;
   PluginRegistry& registry_;
-  const std::map<std::string, std::string>& overrides_;
   ValidatedGraph result_;
   std::map<std::string, std::size_t> node_index_;
-  std::set<std::string> missing_params_;
-  std::set<std::string> failed_params_;  // defaults that could not be expanded
-  std::vector<Diagnostic> diagnostics_;
+  validation::Problems problems_;
+  validation::GraphParams params_;
 };
 
 }  // namespace
-
-std::vector<std::string> nearest_names(const std::string& name, const std::vector<std::string>& known) {
-  std::vector<std::pair<std::size_t, std::string>> scored;
-  const std::size_t limit = std::max<std::size_t>(2, name.size() / 3);
-  for (const auto& candidate : known) {
-    std::size_t d = edit_distance(name, candidate);
-    // A type written without its family ("voxel_grid") is a near miss too.
-    const auto dot = candidate.find('.');
-    if (dot != std::string::npos) d = std::min(d, edit_distance(name, candidate.substr(dot + 1)) + 1);
-    // So is a name cut short or run on ("prev" for "previous", "input" for "in").
-    const bool prefix = !name.empty() && !candidate.empty() &&
-                        (candidate.rfind(name, 0) == 0 || name.rfind(candidate, 0) == 0);
-    if (prefix) d = std::min(d, limit);
-    if (d <= limit) scored.emplace_back(d, candidate);
-  }
-  std::sort(scored.begin(), scored.end());
-  std::vector<std::string> best;
-  for (std::size_t i = 0; i < scored.size() && i < 3; ++i) best.push_back(scored[i].second);
-  return best;
-}
 
 ValidatedGraph validate_graph(const GraphDef& graph, PluginRegistry& registry,
                               const std::map<std::string, std::string>& overrides) {
