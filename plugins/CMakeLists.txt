@@ -20,15 +20,36 @@ ladderflow_add_plugin(geometry SOURCES
   geometry/ladder_description.cpp
   geometry/gravity_frame.cpp)
 
-ladderflow_add_plugin(io SOURCES
+# The io family's own readers and writers, built once for both of its
+# libraries. PCL's io library is not among what they link: it pulls in
+# some 30 VTK and Qt libraries, tens of milliseconds of every start-up.
+add_library(ladderflow_io_files OBJECT
   io/cloud_file.cpp
+  io/cloud_write.cpp
   io/pcd_header_check.cpp
   io/ply_file.cpp
+  io/mesh_file.cpp)
+target_link_libraries(ladderflow_io_files PRIVATE ladderflow_framework Boost::boost)
+set_target_properties(ladderflow_io_files PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+# A bare-points model's normals (mesh_file.cpp) are PCL's NormalEstimation.
+set(LADDERFLOW_IO_PCL_LIBRARIES ${PCL_COMMON_LIBRARIES} ${PCL_SEARCH_LIBRARIES} ${PCL_KDTREE_LIBRARIES} ${PCL_FEATURES_LIBRARIES})
+
+ladderflow_add_plugin(io SOURCES
   io/read_cloud.cpp
   io/write_cloud.cpp
-  io/mesh_file.cpp
   io/read_model.cpp
-  LIBRARIES ${LADDERFLOW_PCL_LIBRARIES})
+  LIBRARIES ladderflow_io_files ${LADDERFLOW_IO_PCL_LIBRARIES})
+
+# The same node types through PCL's readers and writers, selectable by
+# name (io.read_cloud_pcl ...): the registry opens libladderflow_io.so
+# first and this library only for a type the first does not have.
+ladderflow_add_plugin(io_pcl SOURCES
+  io_pcl/pcl_cloud_files.cpp
+  io_pcl/pcl_mesh_files.cpp
+  io_pcl/read_cloud_pcl.cpp
+  io_pcl/write_cloud_pcl.cpp
+  io_pcl/read_model_pcl.cpp
+  LIBRARIES ladderflow_io_files ${LADDERFLOW_PCL_LIBRARIES})
 
 ladderflow_add_plugin(filters SOURCES
   filters/crop_box.cpp
@@ -57,7 +78,7 @@ ladderflow_add_plugin(verification SOURCES
   verification/model_coverage.cpp
   LIBRARIES ${LADDERFLOW_PCL_LIBRARIES})
 
-foreach(family io filters features registration verification)
+foreach(family io_files io io_pcl filters features registration verification)
   target_include_directories(ladderflow_${family} PRIVATE ${PCL_INCLUDE_DIRS})
   target_compile_definitions(ladderflow_${family} PRIVATE ${PCL_DEFINITIONS})
 endforeach()

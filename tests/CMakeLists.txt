@@ -22,6 +22,9 @@ add_executable(ladderflow_tests
   unit/test_graph_input_limits.cpp
   unit/test_plugin_trust.cpp
   unit/test_hostile_inputs.cpp
+  unit/test_io_pcl.cpp
+  unit/test_io_pcl_models.cpp
+  unit/test_plugin_binding.cpp
   unit/test_session.cpp
   unit/test_eval_runs.cpp
   unit/test_track.cpp
@@ -51,7 +54,7 @@ target_compile_definitions(ladderflow_tests PRIVATE
   LADDERFLOW_ABI_PLUGIN_DIR="${ABI_PLUGIN_DIR}")
 # The tests load plugins and run the CLI: build them first.
 add_dependencies(ladderflow_tests ladderflow ladderflow_abi_mismatch
-  ladderflow_testing ladderflow_io ladderflow_filters ladderflow_geometry ladderflow_features ladderflow_registration ladderflow_verification)
+  ladderflow_testing ladderflow_io ladderflow_io_pcl ladderflow_filters ladderflow_geometry ladderflow_features ladderflow_registration ladderflow_verification)
 gtest_discover_tests(ladderflow_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 
 # A plugin built outside the tree against an install, dropped into

@@ -4,7 +4,9 @@
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
 #include <cstdlib>
+#include <dlfcn.h>
 #include <filesystem>
+#include <fstream>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -36,6 +38,33 @@ std::string untrusted_because(const std::string& path) {
   if (info.st_mode & S_IWOTH) return "anyone may write to it";
   if (info.st_mode & S_IWGRP) return "its group may write to it";
   return "";
+}
+
+// Whether a plugin may bind its symbols in its own dependencies before the
+// program's (RTLD_DEEPBIND). PCL's libraries, which most plugins link, hold
+// some 200 000 symbol references, all resolved when they are loaded (they
+// are linked with -z now); without it the loader looks each one up in
+// every library of the program first (the CLI links cairo, X11, fontconfig
+// ...): a third of `ladderflow validate`'s time. Safe only where nothing
+// interposes: a preloaded library, a sanitizer's runtime or an allocator
+// the program links (jemalloc, tcmalloc) would no longer be seen by the
+// plugins, which would then free with glibc what the program allocated
+// with another malloc (and ASan refuses such a dlopen).
+bool may_bind_deeply() {
+  const char* preload = std::getenv("LD_PRELOAD");
+  if (preload && *preload) return false;
+  std::ifstream system_preload("/etc/ld.so.preload");
+  if (system_preload && system_preload.peek() != std::ifstream::traits_type::eof()) return false;
+  void* libc = ::dlopen("libc.so.6", RTLD_LAZY | RTLD_NOLOAD);
+  void* libstdcxx = ::dlopen("libstdc++.so.6", RTLD_LAZY | RTLD_NOLOAD);
+  bool own = libc && libstdcxx;
+  for (const char* name : {"malloc", "free", "calloc", "realloc"})
+    own = own && ::dlsym(RTLD_DEFAULT, name) == ::dlsym(libc, name);
+  for (const char* name : {"_Znwm", "_ZdlPv", "_Znam", "_ZdaPv"})  // operator new, delete, new[], delete[]
+    own = own && ::dlsym(RTLD_DEFAULT, name) == ::dlsym(libstdcxx, name);
+  if (libc) ::dlclose(libc);
+  if (libstdcxx) ::dlclose(libstdcxx);
+  return own;
 }
 
 }  // namespace
@@ -114,7 +143,10 @@ void PluginRegistry::open(const std::string& library_path) {
   }
   auto library = std::make_shared<boost::dll::shared_library>();
   boost::dll::fs::error_code ec;
-  library->load(library_path, boost::dll::load_mode::rtld_lazy | boost::dll::load_mode::rtld_local, ec);
+  static const bool deep = may_bind_deeply();
+  auto mode = boost::dll::load_mode::rtld_lazy | boost::dll::load_mode::rtld_local;
+  if (deep) mode = mode | boost::dll::load_mode::rtld_deepbind;
+  library->load(library_path, mode, ec);
   if (ec) throw UsageError(library_path + ": cannot load plugin library: " + ec.message());
   if (!library->has("ladderflow_abi_version") || !library->has("ladderflow_node_factories"))
     throw UsageError(library_path + ": not a ladderflow plugin library (no ladderflow_abi_version symbol)");

@@ -1,50 +1,23 @@
 #include "pcd_header_check.hpp"
 
 #include "ascii_number.hpp"
+#include "file_bytes.hpp"
+#include "lzf.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
-#include <iterator>
-#include <stdexcept>
-#include <filesystem>
-#include <fstream>
 #include <map>
+#include <memory>
 #include <sstream>
+#include <stdexcept>
+#include <string_view>
 #include <vector>
 
 namespace ladderflow {
 
 namespace {
-
-// PCL's PCDReader reads a word as 0, a short row with zeros and a long one
-// as all zeros, and says nothing (or only on its console).
-std::string ascii_body_problem(std::istream& in, int line_number, std::size_t points,
-                               const std::vector<std::string>& value_names) {
-  std::string line, word;
-  std::size_t rows = 0;
-  while (rows < points && std::getline(in, line)) {
-    ++line_number;
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    ++rows;
-    const std::string at = "line " + std::to_string(line_number) + " (point " + std::to_string(rows) + "): ";
-    const char* cursor = line.c_str();
-    double value = 0;
-    for (const std::string& field : value_names) {
-      if (next_ascii_number(cursor, value, word)) continue;
-      if (word.empty())
-        return at + "too few values: none for field '" + field + "' (the header declares " +
-               std::to_string(value_names.size()) + " a point)";
-      return at + "'" + word.substr(0, 40) + "' is not a number (field '" + field + "')";
-    }
-    if (next_ascii_number(cursor, value, word) || !word.empty())
-      return at + "more values than the " + std::to_string(value_names.size()) + " a point has by its header";
-  }
-  if (rows < points)
-    return "the file is truncated: it ends after " + std::to_string(rows) + " of the " + std::to_string(points) +
-           " points its header declares";
-  return "";
-}
 
 bool whole_number(const std::string& text, std::size_t& out) {
   if (text.empty() || text.size() > 15 || text.find_first_not_of("0123456789") != std::string::npos) return false;
@@ -93,10 +66,10 @@ std::string header_values_problem(std::map<std::string, std::vector<std::string>
 // PCL 1.13 allocates the unpacked size a binary_compressed body declares,
 // and reads its fields at the offsets the header gives whether or not the
 // unpacked data is that big: both must agree with the header.
-std::string compressed_body_problem(std::istream& in, std::size_t body_bytes, std::size_t points, std::size_t data_bytes) {
+std::string compressed_body_problem(const char* body, std::size_t body_bytes, std::size_t points, std::size_t data_bytes) {
   std::uint32_t sizes[2] = {0, 0};  // packed, unpacked; in the machine's order, as PCL reads them
-  if (body_bytes < sizeof sizes || !in.read(reinterpret_cast<char*>(sizes), sizeof sizes))
-    return "the file is truncated: no compressed body after the header";
+  if (body_bytes < sizeof sizes) return "the file is truncated: no compressed body after the header";
+  std::memcpy(sizes, body, sizeof sizes);
   if (sizes[0] > body_bytes - sizeof sizes)
     return "the file is truncated: its compressed body declares " + std::to_string(sizes[0]) + " bytes but " +
            std::to_string(body_bytes - sizeof sizes) + " follow it";
@@ -110,40 +83,50 @@ std::string compressed_body_problem(std::istream& in, std::size_t body_bytes, st
   return "";
 }
 
-}  // namespace
-
-namespace {
-
 // The header's fields, with where each lies in a point (binary), in the
 // field-after-field block (binary_compressed) and in an ASCII row.
 struct PcdLayout {
   std::string data;
   std::vector<std::string> names;
   std::vector<char> types;
-  std::vector<std::size_t> sizes, counts;
+  std::vector<std::size_t> sizes, counts, in_point, in_row;
+  std::vector<std::string> value_names;  // an ASCII row's values, a field of COUNT n giving n
   std::size_t points = 0, point_bytes = 0, header_bytes = 0;
+  int header_lines = 0;
+  bool header_ended = false;  // the DATA line ends with its '\n' inside the text parsed
 };
 
-std::string check(const std::string& path, PcdLayout* layout) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return "cannot open the file";
+// The next line of `text` from `at`, as std::getline gives it (without
+// its '\n'; the last one may have none). False at the end.
+bool next_line(std::string_view text, std::size_t& at, std::string_view& line) {
+  if (at >= text.size()) return false;
+  const std::size_t end = std::min(text.find('\n', at), text.size());
+  line = text.substr(at, end - at);
+  at = end + 1;
+  return true;
+}
+
+// The header at the start of `text`, which is the file (of `file_size`
+// bytes) or its beginning, and the body's size against it.
+std::string parse_header(std::string_view text, std::size_t file_size, PcdLayout& layout) {
+  const std::string_view file = text;
   std::map<std::string, std::vector<std::string>> fields;
-  std::string line;
-  std::size_t header_bytes = 0;
+  std::size_t at = 0;
   bool data_seen = false;
   int line_number = 0;
-  for (int n = 0; n < 64 && std::getline(in, line); ++n) {
+  std::string_view view;
+  for (int n = 0; n < 64 && next_line(file, at, view); ++n) {
     ++line_number;
-    header_bytes += line.size() + 1;
+    std::string line(view);
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty() || line[0] == '#') continue;
     if (line.find_first_not_of(" \t") == std::string::npos) continue;
     // PCL splits header lines on spaces and tabs alone, and skips a line
     // that begins with one: such lines would be read otherwise here.
-    const std::string at = "line " + std::to_string(line_number) + " of the header: ";
-    if (line[0] == ' ' || line[0] == '\t') return at + "it begins with a space";
+    const std::string where = "line " + std::to_string(line_number) + " of the header: ";
+    if (line[0] == ' ' || line[0] == '\t') return where + "it begins with a space";
     for (const char c : line)
-      if (static_cast<unsigned char>(c) < 32 && c != '\t') return at + "it holds a control character";
+      if (static_cast<unsigned char>(c) < 32 && c != '\t') return where + "it holds a control character";
     std::istringstream words(line);
     std::string key;
     words >> key;
@@ -154,8 +137,8 @@ std::string check(const std::string& path, PcdLayout* layout) {
     for (const char* k : known) is_known = is_known || key == k;
     if (!is_known) return "not a PCD header (unexpected '" + key.substr(0, 40) + "')";
     // PCL sizes the fields by FIELDS and indexes them by the lines after it.
-    if (fields.count(key)) return at + key + " a second time";
-    if ((key == "SIZE" || key == "TYPE" || key == "COUNT") && !fields.count("FIELDS")) return at + key + " before FIELDS";
+    if (fields.count(key)) return where + key + " a second time";
+    if ((key == "SIZE" || key == "TYPE" || key == "COUNT") && !fields.count("FIELDS")) return where + key + " before FIELDS";
     fields[key] = values;
     if (key == "DATA") {
       data_seen = true;
@@ -174,152 +157,255 @@ std::string check(const std::string& path, PcdLayout* layout) {
   const std::string data = fields["DATA"].empty() ? "" : fields["DATA"][0];
   if (data != "ascii" && data != "binary" && data != "binary_compressed")
     return "unknown PCD DATA encoding '" + data + "'";
-  std::size_t point_bytes = 0, points = 0;
-  std::vector<std::string> value_names;  // a row's values, a field of COUNT n giving n
-  try {
-    for (std::size_t i = 0; i < n_fields; ++i) {
-      const std::size_t size = std::stoul(fields["SIZE"][i]);
-      const std::size_t count = fields.count("COUNT") ? std::stoul(fields["COUNT"][i]) : 1;
-      if (size != 1 && size != 2 && size != 4 && size != 8) return "the PCD header has a field SIZE of " + fields["SIZE"][i];
-      if (count > 100000) return "the PCD header has a field COUNT of " + fields["COUNT"][i].substr(0, 40);
-      point_bytes += size * count;
-      for (std::size_t k = 0; k < count && value_names.size() < 100000; ++k) value_names.push_back(fields["FIELDS"][i]);
-    }
-    points = std::stoul(fields["POINTS"][0]);
-  } catch (const std::exception&) {
-    return "the PCD header has a SIZE, COUNT or POINTS that is not a number";
+  // header_values_problem has checked every SIZE, TYPE, COUNT and POINTS.
+  layout.data = data;
+  layout.names = fields["FIELDS"];
+  for (std::size_t i = 0; i < n_fields; ++i) {
+    const std::size_t size = std::stoul(fields["SIZE"][i]);
+    const std::size_t count = fields.count("COUNT") ? std::stoul(fields["COUNT"][i]) : 1;
+    layout.types.push_back(fields["TYPE"][i][0]);
+    layout.sizes.push_back(size);
+    layout.counts.push_back(count);
+    layout.in_point.push_back(layout.point_bytes);
+    layout.in_row.push_back(layout.value_names.size());
+    layout.point_bytes += size * count;
+    for (std::size_t k = 0; k < count && layout.value_names.size() < 100000; ++k) layout.value_names.push_back(layout.names[i]);
   }
+  layout.points = std::stoul(fields["POINTS"][0]);
+  layout.header_ended = at <= file.size();
+  layout.header_bytes = std::min(at, file.size());
+  layout.header_lines = line_number;
   std::size_t data_bytes = 0;
-  if (__builtin_mul_overflow(points, point_bytes, &data_bytes))
+  if (__builtin_mul_overflow(layout.points, layout.point_bytes, &data_bytes))
     return "the PCD header declares " + fields["POINTS"][0] + " points, more than any file holds";
-  const auto file_bytes = std::filesystem::file_size(path);
-  const std::size_t body_bytes = file_bytes > header_bytes ? file_bytes - header_bytes : 0;
-  if (layout) {
-    layout->data = data;
-    layout->names = fields["FIELDS"];
-    for (std::size_t i = 0; i < n_fields; ++i) {
-      layout->types.push_back(fields["TYPE"][i][0]);
-      layout->sizes.push_back(std::stoul(fields["SIZE"][i]));
-      layout->counts.push_back(fields.count("COUNT") ? std::stoul(fields["COUNT"][i]) : 1);
-    }
-    layout->points = points;
-    layout->point_bytes = point_bytes;
-    layout->header_bytes = header_bytes;
-  }
+  const std::size_t body_bytes = file_size - layout.header_bytes;
   if (data == "binary" && body_bytes < data_bytes)
-    return "the file is truncated: its header declares " + std::to_string(points) + " points (" +
+    return "the file is truncated: its header declares " + std::to_string(layout.points) + " points (" +
            std::to_string(data_bytes) + " bytes) but " + std::to_string(body_bytes) + " bytes follow it";
-  if (data == "binary_compressed") return compressed_body_problem(in, body_bytes, points, data_bytes);
-  if (data == "ascii") return ascii_body_problem(in, line_number, points, value_names);
+  if (data == "binary_compressed")
+    return compressed_body_problem(file.data() + layout.header_bytes, std::min(body_bytes, file.size() - layout.header_bytes),
+                                   layout.points, data_bytes);
   return "";
 }
 
-// One value of `type` and `size` at `bytes` (little-endian, as PCL writes
-// on this machine), rounded once to float.
-float binary_value(const unsigned char* bytes, char type, std::size_t size) {
-  auto load = [&](auto value) { std::memcpy(&value, bytes, sizeof value); return static_cast<float>(value); };
-  if (type == 'F') return size == 4 ? load(float{}) : load(double{});
-  if (type == 'I') return size == 1 ? load(std::int8_t{}) : size == 2 ? load(std::int16_t{}) : load(std::int32_t{});
-  return size == 1 ? load(std::uint8_t{}) : size == 2 ? load(std::uint16_t{}) : load(std::uint32_t{});
+// Which fields give the cloud's x y z (and normals), by their index in the
+// header; -1 for normals the file lacks.
+struct Wanted {
+  int field[6] = {-1, -1, -1, -1, -1, -1};
+  bool normals() const { return field[3] >= 0; }
+};
+
+Wanted wanted_fields(const std::string& path, const PcdLayout& layout) {
+  auto find = [&](const char* name) -> int {
+    for (std::size_t k = 0; k < layout.names.size(); ++k)
+      if (layout.names[k] == name) return static_cast<int>(k);
+    return -1;
+  };
+  Wanted wanted;
+  const char* coordinates[3] = {"x", "y", "z"};
+  for (int i = 0; i < 3; ++i) {
+    const int k = find(coordinates[i]);
+    if (k < 0) {
+      std::string all;
+      for (const auto& f : layout.names) all += (all.empty() ? "" : " ") + f;
+      throw std::runtime_error(path + ": the file has no '" + coordinates[i] + "' coordinate (its fields: " + all + ")");
+    }
+    if (layout.counts[k] != 1)
+      throw std::runtime_error(path + ": field '" + coordinates[i] + "' holds " + std::to_string(layout.counts[k]) +
+                               " values a point, not one coordinate");
+    wanted.field[i] = k;
+  }
+  const char* normal_names[3] = {"normal_x", "normal_y", "normal_z"};
+  int normals[3];
+  for (int i = 0; i < 3; ++i) {
+    normals[i] = find(normal_names[i]);
+    if (normals[i] < 0 || layout.counts[normals[i]] != 1) return wanted;
+  }
+  for (int i = 0; i < 3; ++i) wanted.field[3 + i] = normals[i];
+  return wanted;
 }
 
-// LZF, as PCL writes binary_compressed bodies: literal runs and back
-// references. False on anything that would read or write out of bounds.
-bool lzf_unpack(const unsigned char* in, std::size_t in_size, unsigned char* out, std::size_t out_size) {
-  std::size_t ip = 0, op = 0;
-  while (ip < in_size) {
-    const unsigned control = in[ip++];
-    if (control < 32) {
-      const std::size_t length = control + 1;
-      if (ip + length > in_size || op + length > out_size) return false;
-      std::memcpy(out + op, in + ip, length);
-      ip += length, op += length;
-      continue;
+// Where a cloud's float goes: axis `axis` of every Vector3f of `out`
+// (three floats each, nothing between them).
+static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float));
+float* axis_of(std::vector<Eigen::Vector3f>& out, int axis) { return out.data()->data() + axis; }
+
+// Field values of n points at `base`, `stride` bytes apart, converted to
+// float into every third float of `out` (one axis of the points): one
+// loop per type, so that the common float field is a plain copy.
+void copy_field(const unsigned char* base, std::size_t stride, std::size_t n, char type, std::size_t size, float* out) {
+  auto loop = [&](auto zero) {
+    using T = decltype(zero);
+    for (std::size_t i = 0; i < n; ++i) {
+      T value;
+      std::memcpy(&value, base + i * stride, sizeof value);  // little-endian, as PCL writes on this machine
+      out[3 * i] = static_cast<float>(value);
     }
-    std::size_t length = control >> 5;
-    if (length == 7) {
-      if (ip >= in_size) return false;
-      length += in[ip++];
+  };
+  if (type == 'F') size == 4 ? loop(float{}) : loop(double{});
+  else if (type == 'I') size == 1 ? loop(std::int8_t{}) : size == 2 ? loop(std::int16_t{}) : loop(std::int32_t{});
+  else size == 1 ? loop(std::uint8_t{}) : size == 2 ? loop(std::uint16_t{}) : loop(std::uint32_t{});
+}
+
+// A body laid out point after point (binary) or field after field (the
+// unpacked binary_compressed one).
+PointCloud binary_points(const unsigned char* body, const PcdLayout& layout, const Wanted& wanted, bool field_after_field) {
+  const std::size_t n = layout.points;
+  PointCloud cloud;
+  cloud.points.resize(n);  // Eigen leaves them unset: no pass to zero them
+  if (wanted.normals()) cloud.normals.resize(n);
+  if (n == 0) return cloud;
+  const int x = wanted.field[0], y = wanted.field[1], z = wanted.field[2];
+  const bool packed_xyz = !field_after_field && layout.types[x] == 'F' && layout.sizes[x] == 4 && layout.types[y] == 'F' &&
+                          layout.sizes[y] == 4 && layout.types[z] == 'F' && layout.sizes[z] == 4 &&
+                          layout.in_point[y] == layout.in_point[x] + 4 && layout.in_point[z] == layout.in_point[x] + 8;
+  if (packed_xyz && layout.point_bytes == 12) {
+    std::memcpy(cloud.points.data()->data(), body, n * 12);  // the whole body is the points
+  } else if (packed_xyz) {
+    const unsigned char* at = body + layout.in_point[x];
+    for (std::size_t i = 0; i < n; ++i, at += layout.point_bytes) std::memcpy(cloud.points[i].data(), at, 12);
+  } else {
+    for (int axis = 0; axis < 3; ++axis) {
+      const int k = wanted.field[axis];
+      const unsigned char* base = body + (field_after_field ? n * layout.in_point[k] : layout.in_point[k]);
+      copy_field(base, field_after_field ? layout.sizes[k] : layout.point_bytes, n, layout.types[k], layout.sizes[k],
+                 axis_of(cloud.points, axis));
     }
-    if (ip >= in_size) return false;
-    const std::size_t back = ((control & 0x1f) << 8) + in[ip++] + 1;
-    length += 2;
-    if (back > op || op + length > out_size) return false;
-    for (std::size_t k = 0; k < length; ++k, ++op) out[op] = out[op - back];  // may overlap: byte by byte
   }
-  return op == out_size;
+  for (int axis = 0; axis < 3 && wanted.normals(); ++axis) {
+    const int k = wanted.field[3 + axis];
+    const unsigned char* base = body + (field_after_field ? n * layout.in_point[k] : layout.in_point[k]);
+    copy_field(base, field_after_field ? layout.sizes[k] : layout.point_bytes, n, layout.types[k], layout.sizes[k],
+               axis_of(cloud.normals, axis));
+  }
+  return cloud;
+}
+
+// PCL's PCDReader reads a word as 0, a short row with zeros and a long one
+// as all zeros, and says nothing (or only on its console): every row is
+// checked here, and read into `cloud` when one is given. Lines are cut in
+// place (`text` is the file's own buffer, NUL-terminated).
+std::string ascii_body(char* text, std::size_t size, const PcdLayout& layout, const Wanted* wanted, PointCloud* cloud) {
+  const std::vector<std::string>& value_names = layout.value_names;
+  // A row's value index -> where it goes (0-5: x y z nx ny nz), or -1.
+  std::vector<int> target(value_names.size(), -1);
+  for (int t = 0; wanted && t < 6; ++t)
+    if (wanted->field[t] >= 0) target[layout.in_row[wanted->field[t]]] = t;
+  std::vector<bool> single_float(value_names.size(), false);
+  for (std::size_t k = 0; k < layout.names.size(); ++k)
+    single_float[layout.in_row[k]] = layout.types[k] == 'F' && layout.sizes[k] == 4;
+  if (cloud) {
+    cloud->points.reserve(layout.points);
+    if (wanted->normals()) cloud->normals.reserve(layout.points);
+  }
+  std::size_t at = layout.header_bytes, rows = 0;
+  int line_number = layout.header_lines;
+  std::string word;
+  while (rows < layout.points && at < size) {
+    char* line = text + at;
+    char* end = static_cast<char*>(std::memchr(line, '\n', size - at));
+    if (!end) end = text + size;  // the buffer's own NUL ends the last line
+    *end = '\0';
+    at = static_cast<std::size_t>(end - text) + 1;
+    ++line_number;
+    // Blank by its length, not strlen: a NUL inside a row is no number.
+    if (std::find_if(line, end, [](char c) { return c != ' ' && c != '\t' && c != '\r'; }) == end) continue;
+    ++rows;
+    auto where = [&] { return "line " + std::to_string(line_number) + " (point " + std::to_string(rows) + "): "; };
+    const char* cursor = line;
+    double value = 0;
+    float row[6] = {0, 0, 0, 0, 0, 0};
+    for (std::size_t v = 0; v < value_names.size(); ++v) {
+      const char* start = cursor;
+      if (next_ascii_number(cursor, value, word)) {
+        // A float field read as float, so that it rounds as written.
+        if (target[v] >= 0) row[target[v]] = single_float[v] ? std::strtof(start, nullptr) : static_cast<float>(value);
+        continue;
+      }
+      if (word.empty())
+        return where() + "too few values: none for field '" + value_names[v] + "' (the header declares " +
+               std::to_string(value_names.size()) + " a point)";
+      return where() + "'" + word.substr(0, 40) + "' is not a number (field '" + value_names[v] + "')";
+    }
+    if (next_ascii_number(cursor, value, word) || !word.empty())
+      return where() + "more values than the " + std::to_string(value_names.size()) + " a point has by its header";
+    if (cloud) {
+      cloud->points.emplace_back(row[0], row[1], row[2]);
+      if (wanted->normals()) cloud->normals.emplace_back(row[3], row[4], row[5]);
+    }
+  }
+  if (rows < layout.points)
+    return "the file is truncated: it ends after " + std::to_string(rows) + " of the " + std::to_string(layout.points) +
+           " points its header declares";
+  return "";
 }
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
   throw std::runtime_error(path + ": malformed pcd file: " + what);
 }
 
-std::vector<unsigned char> body_of(const std::string& path, std::size_t offset) {
-  std::ifstream in(path, std::ios::binary);
-  in.seekg(static_cast<std::streamoff>(offset));
-  return std::vector<unsigned char>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+// A body of bare x y z floats is the cloud's own memory layout.
+bool bare_xyz(const PcdLayout& layout, const Wanted& wanted) {
+  if (layout.data != "binary" || layout.point_bytes != 12 || wanted.normals()) return false;
+  for (int axis = 0; axis < 3; ++axis) {
+    const int k = wanted.field[axis];
+    if (layout.types[k] != 'F' || layout.sizes[k] != 4 || layout.in_point[k] != 4 * std::size_t(axis)) return false;
+  }
+  return true;
 }
 
 }  // namespace
 
-std::string pcd_header_problem(const std::string& path) { return check(path, nullptr); }
-
-PcdCloud read_pcd_file(const std::string& path) {
+std::string pcd_header_problem(const std::string& path) {
+  FileBytes file(path);
   PcdLayout layout;
-  const std::string problem = check(path, &layout);
-  if (!problem.empty()) fail(path, problem);
-  PcdCloud cloud;
-  cloud.fields = layout.names;
-  cloud.counts = layout.counts;
-  cloud.columns.resize(layout.names.size());
-  const std::size_t n = layout.points;
-  // Where field k starts: in a point's bytes, in the compressed body's
-  // blocks (one field after the other), in an ASCII row's values.
-  std::vector<std::size_t> in_point(layout.names.size()), in_row(layout.names.size());
-  for (std::size_t k = 1; k < layout.names.size(); ++k) {
-    in_point[k] = in_point[k - 1] + layout.sizes[k - 1] * layout.counts[k - 1];
-    in_row[k] = in_row[k - 1] + layout.counts[k - 1];
-  }
-  if (layout.data == "ascii") {
-    std::ifstream in(path, std::ios::binary);
-    in.seekg(static_cast<std::streamoff>(layout.header_bytes));
-    std::string line;
-    std::vector<std::string> words;
-    for (std::size_t row = 0; row < n && std::getline(in, line);) {
-      std::istringstream split(line);
-      words.assign(std::istream_iterator<std::string>(split), std::istream_iterator<std::string>());
-      if (words.empty()) continue;  // checked: blank lines aside, every row is whole
-      for (std::size_t k = 0; k < layout.names.size(); ++k) {
-        if (layout.counts[k] != 1) continue;
-        if (in_row[k] >= words.size()) fail(path, "a row has fewer values than its header declares");
-        const char* text = words[in_row[k]].c_str();
-        // A float field read as float, so that it rounds as written.
-        cloud.columns[k].push_back(layout.types[k] == 'F' && layout.sizes[k] == 4 ? std::strtof(text, nullptr)
-                                                                                  : static_cast<float>(std::strtod(text, nullptr)));
+  const std::string problem = parse_header(std::string_view(file.data(), file.size()), file.size(), layout);
+  if (!problem.empty() || layout.data != "ascii") return problem;
+  return ascii_body(file.data(), file.size(), layout, nullptr, nullptr);
+}
+
+PointCloud read_pcd_points(const std::string& path) {
+  const FileReader reader(path);
+  // A scan of bare x y z floats is read from the file straight into its
+  // points, after a look at the header: one copy, and no buffer of the
+  // file's size to fault in and free (half the time of a fresh process).
+  constexpr std::size_t kHead = 1 << 16;
+  if (reader.size() > kHead) {
+    std::string head(kHead, '\0');
+    head.resize(reader.read_at(0, head.data(), kHead));
+    PcdLayout layout;
+    if (parse_header(head, reader.size(), layout).empty() && layout.header_ended && layout.data == "binary") {
+      const Wanted wanted = wanted_fields(path, layout);
+      if (bare_xyz(layout, wanted) && layout.points > 0) {
+        PointCloud cloud;
+        cloud.points.resize(layout.points);
+        char* to = reinterpret_cast<char*>(cloud.points.data()->data());
+        const std::size_t bytes = layout.points * 12, in_head = std::min(bytes, head.size() - layout.header_bytes);
+        std::memcpy(to, head.data() + layout.header_bytes, in_head);
+        if (reader.read_at(layout.header_bytes + in_head, to + in_head, bytes - in_head) != bytes - in_head)
+          fail(path, "the file is truncated: it became shorter while it was read");
+        return cloud;
       }
-      ++row;
     }
+  }
+  FileBytes file(reader);
+  PcdLayout layout;
+  const std::string problem = parse_header(std::string_view(file.data(), file.size()), file.size(), layout);
+  if (!problem.empty()) fail(path, problem);
+  const Wanted wanted = wanted_fields(path, layout);
+  if (layout.data == "ascii") {
+    PointCloud cloud;
+    const std::string body_problem = ascii_body(file.data(), file.size(), layout, &wanted, &cloud);
+    if (!body_problem.empty()) fail(path, body_problem);
     return cloud;
   }
-  std::vector<unsigned char> body = body_of(path, layout.header_bytes);
-  if (layout.data == "binary_compressed") {
-    std::uint32_t sizes[2];
-    std::memcpy(sizes, body.data(), sizeof sizes);  // checked: present and consistent
-    std::vector<unsigned char> unpacked(sizes[1]);
-    if (!lzf_unpack(body.data() + sizeof sizes, sizes[0], unpacked.data(), unpacked.size()))
-      fail(path, "the compressed body is not valid LZF data");
-    body = std::move(unpacked);
-  }
-  for (std::size_t k = 0; k < layout.names.size(); ++k) {
-    if (layout.counts[k] != 1) continue;
-    auto& column = cloud.columns[k];
-    column.reserve(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t at = layout.data == "binary" ? i * layout.point_bytes + in_point[k] : n * in_point[k] + i * layout.sizes[k];
-      column.push_back(binary_value(&body[at], layout.types[k], layout.sizes[k]));
-    }
-  }
-  return cloud;
+  const auto* body = reinterpret_cast<const unsigned char*>(file.data()) + layout.header_bytes;
+  if (layout.data == "binary") return binary_points(body, layout, wanted, false);
+  std::uint32_t sizes[2];
+  std::memcpy(sizes, body, sizeof sizes);  // checked: present and consistent with the header
+  std::unique_ptr<unsigned char[]> unpacked(new unsigned char[sizes[1] + 1]);
+  if (!lzf_unpack(body + sizeof sizes, sizes[0], unpacked.get(), sizes[1])) fail(path, "the compressed body is not valid LZF data");
+  return binary_points(unpacked.get(), layout, wanted, true);
 }
 
 }  // namespace ladderflow

@@ -1,6 +1,7 @@
 #include "ply_file.hpp"
 
 #include "ascii_number.hpp"
+#include "file_bytes.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -210,59 +211,132 @@ double binary_value(const unsigned char* at, PlyType type, bool swap) {
   return 0;
 }
 
-// For each property of the vertex element, the column it goes to, or -1.
-std::vector<int> wanted_columns(const PlyElement& vertex, const std::vector<std::string>& names) {
-  std::vector<int> column(vertex.properties.size(), -1);
-  for (std::size_t i = 0; i < vertex.properties.size(); ++i)
+// What is read: for each property of the vertex element the column it
+// goes to (or -1), and the face element's list of vertex indices.
+struct Targets {
+  std::vector<int> column;
+  const PlyElement* face = nullptr;
+  int face_list = -1;  // its property index
+  PlyFaces* faces = nullptr;
+};
+
+Targets targets_of(const PlyHeader& header, const std::vector<std::string>& names, PlyFaces* faces) {
+  Targets t;
+  const PlyElement* vertex = header.element("vertex");
+  t.column.assign(vertex->properties.size(), -1);
+  for (std::size_t i = 0; i < vertex->properties.size(); ++i)
     for (std::size_t n = 0; n < names.size(); ++n)
-      if (!vertex.properties[i].is_list && vertex.properties[i].name == names[n]) column[i] = static_cast<int>(n);
-  return column;
+      if (!vertex->properties[i].is_list && vertex->properties[i].name == names[n]) t.column[i] = static_cast<int>(n);
+  t.face = faces ? header.element("face") : nullptr;
+  for (std::size_t i = 0; t.face && i < t.face->properties.size(); ++i) {
+    const PlyProperty& p = t.face->properties[i];
+    // Both names are written (PCL and VTK read both).
+    if (p.is_list && (p.name == "vertex_indices" || p.name == "vertex_index")) t.face_list = static_cast<int>(i);
+  }
+  if (t.face_list < 0) t.face = nullptr;
+  t.faces = t.face ? faces : nullptr;
+  return t;
 }
 
-void read_binary(const std::string& path, const PlyHeader& header, const std::vector<int>& column,
+// A face's corner as read (a double from any type): a vertex index only
+// if it is a whole number a vertex can have.
+std::int64_t vertex_index(const std::string& path, const std::string& where, double value) {
+  if (!(value >= 0 && value <= 2147483647.0) || value != std::floor(value))
+    throw std::runtime_error(path + ": malformed ply file: " + where + "a face's vertex index is not a whole number from 0");
+  return static_cast<std::int64_t>(value);
+}
+
+[[noreturn]] void truncated_in(const std::string& path, const PlyElement& e, std::int64_t i) {
+  fail(path, "the file is truncated: it ends inside " + e.name + " " + std::to_string(i + 1) + " of " + std::to_string(e.count));
+}
+
+// Scalar columns of an element of fixed-size records, a property at a
+// time: a scan's vertices are read as strided copies.
+void read_fixed_vertices(const unsigned char* body, std::size_t record, const PlyElement& e, const std::vector<int>& column,
+                         bool swap, std::vector<std::vector<float>>& out) {
+  std::size_t offset = 0;
+  const auto n = static_cast<std::size_t>(e.count);
+  for (std::size_t p = 0; p < e.properties.size(); ++p) {
+    const PlyType type = e.properties[p].type;
+    if (column[p] >= 0) {
+      std::vector<float>& values = out[column[p]];
+      values.resize(n);
+      if (type == PlyType::float32 && !swap) {
+        for (std::size_t i = 0; i < n; ++i) std::memcpy(&values[i], body + i * record + offset, 4);
+      } else {
+        for (std::size_t i = 0; i < n; ++i) values[i] = static_cast<float>(binary_value(body + i * record + offset, type, swap));
+      }
+    }
+    offset += ply_type_size(type);
+  }
+}
+
+void read_binary(const std::string& path, const PlyHeader& header, const Targets& targets,
                  std::vector<std::vector<float>>& out) {
-  std::ifstream in(path, std::ios::binary);
-  in.seekg(static_cast<std::streamoff>(header.data_offset));
-  // Only up to the vertex element's end is needed; read_ply_header has
-  // checked the size against the file, so this is no blind allocation.
-  const std::vector<unsigned char> body((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  FileBytes file(path);
+  // read_ply_header has checked the size against the file; each record is
+  // checked against what is left as it is read.
+  const auto* body = reinterpret_cast<const unsigned char*>(file.data()) + std::min(header.data_offset, file.size());
+  const std::size_t size = file.size() - std::min(header.data_offset, file.size());
   const bool swap = (header.format == PlyFormat::binary_little_endian) != host_is_little_endian();
   std::size_t at = 0;
-  auto need = [&](std::size_t bytes, const PlyElement& e, std::int64_t i) {
-    if (at + bytes > body.size())
-      fail(path, "the file is truncated: it ends inside " + e.name + " " + std::to_string(i + 1) + " of " + std::to_string(e.count));
-  };
+  bool vertex_done = false, face_done = targets.face == nullptr;
   for (const auto& e : header.elements) {
-    const bool is_vertex = e.name == "vertex";
+    if (vertex_done && face_done) return;
+    const bool is_vertex = e.name == "vertex", is_face = &e == targets.face;
+    bool fixed = true;
+    std::size_t record = 0;
+    for (const auto& p : e.properties) {
+      fixed = fixed && !p.is_list;
+      record += ply_type_size(p.type);
+    }
+    if (fixed) {
+      const auto n = static_cast<std::size_t>(e.count);
+      if (record * n > size - at) truncated_in(path, e, static_cast<std::int64_t>((size - at) / record));
+      if (is_vertex) read_fixed_vertices(body + at, record, e, targets.column, swap, out);
+      at += record * n;
+      vertex_done = vertex_done || is_vertex;
+      continue;
+    }
     for (std::int64_t i = 0; i < e.count; ++i) {
+      std::vector<std::int64_t>* face = nullptr;
+      if (is_face) face = &targets.faces->emplace_back();
       for (std::size_t p = 0; p < e.properties.size(); ++p) {
         const PlyProperty& property = e.properties[p];
         std::size_t items = 1;
         if (property.is_list) {
-          need(ply_type_size(property.count_type), e, i);
-          const double length = binary_value(&body[at], property.count_type, swap);
+          if (ply_type_size(property.count_type) > size - at) truncated_in(path, e, i);
+          const double length = binary_value(body + at, property.count_type, swap);
           if (length < 0) fail(path, e.name + " " + std::to_string(i + 1) + ": list '" + property.name + "' has a negative length");
           at += ply_type_size(property.count_type);
           items = static_cast<std::size_t>(length);
         }
-        const std::size_t bytes = items * ply_type_size(property.type);
-        need(bytes, e, i);
-        if (is_vertex && column[p] >= 0) out[column[p]].push_back(static_cast<float>(binary_value(&body[at], property.type, swap)));
-        at += bytes;
+        const std::size_t item = ply_type_size(property.type);
+        if (items > (size - at) / item) truncated_in(path, e, i);
+        if (is_vertex && targets.column[p] >= 0) out[targets.column[p]].push_back(static_cast<float>(binary_value(body + at, property.type, swap)));
+        if (face && static_cast<int>(p) == targets.face_list) {
+          const std::string where = "face " + std::to_string(i + 1) + ": ";
+          for (std::size_t k = 0; k < items; ++k)
+            face->push_back(vertex_index(path, where, binary_value(body + at + k * item, property.type, swap)));
+        }
+        at += items * item;
       }
     }
-    if (is_vertex) return;
+    vertex_done = vertex_done || is_vertex;
+    face_done = face_done || is_face;
   }
 }
 
-void read_ascii(const std::string& path, const PlyHeader& header, const std::vector<int>& column,
+void read_ascii(const std::string& path, const PlyHeader& header, const Targets& targets,
                 std::vector<std::vector<float>>& out) {
   std::ifstream in(path, std::ios::binary);
   in.seekg(static_cast<std::streamoff>(header.data_offset));
   std::string line;
   int number = header.body_line - 1;
+  bool vertex_done = false, face_done = targets.face == nullptr;
   for (const auto& e : header.elements) {
-    const bool is_vertex = e.name == "vertex";
+    if (vertex_done && face_done) return;
+    const bool is_vertex = e.name == "vertex", is_face = &e == targets.face;
     for (std::int64_t i = 0; i < e.count; ++i) {
       // One element a line, as PCL reads them; blank lines do not count.
       bool got = false;
@@ -283,6 +357,7 @@ void read_ascii(const std::string& path, const PlyHeader& header, const std::vec
         }
         return value;
       };
+      std::vector<std::int64_t>* face = is_face ? &targets.faces->emplace_back() : nullptr;
       for (std::size_t p = 0; p < e.properties.size(); ++p) {
         const PlyProperty& property = e.properties[p];
         if (property.is_list) {
@@ -290,10 +365,14 @@ void read_ascii(const std::string& path, const PlyHeader& header, const std::vec
           // Checked before the cast: a double beyond long long's range does not convert.
           if (!(length >= 0 && length <= 4294967295.0) || length != std::floor(length))
             fail(path, at + "list '" + property.name + "' has a length that is not a whole number");
-          for (long long k = 0; k < static_cast<long long>(length); ++k) next("list '" + property.name + "'");
+          const bool indices = face && static_cast<int>(p) == targets.face_list;
+          for (long long k = 0; k < static_cast<long long>(length); ++k) {
+            const double value = next("list '" + property.name + "'");
+            if (indices) face->push_back(vertex_index(path, at, value));
+          }
         } else {
           const double value = next("property '" + property.name + "'");
-          if (is_vertex && column[p] >= 0) out[column[p]].push_back(static_cast<float>(value));
+          if (is_vertex && targets.column[p] >= 0) out[targets.column[p]].push_back(static_cast<float>(value));
         }
       }
       double extra = 0;
@@ -301,22 +380,25 @@ void read_ascii(const std::string& path, const PlyHeader& header, const std::vec
       if (next_ascii_number(cursor, extra, word) || !word.empty())
         fail(path, at + "more values than the " + std::to_string(e.properties.size()) + " properties its header declares");
     }
-    if (is_vertex) return;
+    vertex_done = vertex_done || is_vertex;
+    face_done = face_done || is_face;
   }
 }
 
 }  // namespace
 
 std::vector<std::vector<float>> read_ply_vertex_columns(const std::string& path, const PlyHeader& header,
-                                                        const std::vector<std::string>& names) {
+                                                        const std::vector<std::string>& names, PlyFaces* faces) {
   std::vector<std::vector<float>> out(names.size());
+  if (faces) faces->clear();
   const PlyElement* vertex = header.element("vertex");
   if (!vertex) return out;
-  const std::vector<int> column = wanted_columns(*vertex, names);
-  for (std::size_t p = 0; p < column.size(); ++p)
-    if (column[p] >= 0) out[column[p]].reserve(static_cast<std::size_t>(vertex->count));
-  if (header.format == PlyFormat::ascii) read_ascii(path, header, column, out);
-  else read_binary(path, header, column, out);
+  const Targets targets = targets_of(header, names, faces);
+  for (std::size_t p = 0; p < targets.column.size(); ++p)
+    if (targets.column[p] >= 0) out[targets.column[p]].reserve(static_cast<std::size_t>(vertex->count));
+  if (targets.face) faces->reserve(static_cast<std::size_t>(targets.face->count));
+  if (header.format == PlyFormat::ascii) read_ascii(path, header, targets, out);
+  else read_binary(path, header, targets, out);
   return out;
 }
 

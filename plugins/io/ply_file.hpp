@@ -1,8 +1,10 @@
-// PLY files without PCL: the header, checked before PCL allocates anything
+// PLY files without PCL: the header, checked before anything is allocated
 // (PCL 1.13's PLYReader throws std::bad_alloc on a negative vertex count and
 // allocates whatever count a header declares), and a reader of the vertex
-// element for what PCL gets wrong (see cloud_file.cpp) and for checking
-// ASCII bodies, where PCL turns words into NaN points without a word.
+// element and of a mesh's faces. PCL's reader lays some layouts out wrong
+// (see plugins/io_pcl/pcl_cloud_files.cpp) and turns an ASCII body's words
+// into NaN points without a word; this one reads every layout, and checks
+// every ASCII value.
 #pragma once
 
 #include <cstddef>
@@ -47,14 +49,20 @@ std::size_t ply_type_size(PlyType type);
 // number, a body smaller than the elements the header declares.
 PlyHeader read_ply_header(const std::string& path);
 
+// A mesh's faces: for each, the indices of its corners (not yet checked
+// against the vertices).
+using PlyFaces = std::vector<std::vector<std::int64_t>>;
+
 // The values of the vertex element's scalar properties `names` (in that
 // order; a name that is absent gives an empty column), one float per
-// vertex, for every format. Every other element and property, lists
+// vertex, for every format; and, when `faces` is given, the face element's
+// list `vertex_indices` (or `vertex_index`), one entry per face (none when
+// the file has no such list). Every other element and property, lists
 // included, is skipped by its declared type. In ASCII every value must be a
 // number (`nan` and `inf` are numbers) and every vertex and every element
-// before it must be there: otherwise std::runtime_error naming `path`, the
-// line and what is wrong.
+// before it must be there; a corner must be a whole number from 0:
+// otherwise std::runtime_error naming `path`, the line and what is wrong.
 std::vector<std::vector<float>> read_ply_vertex_columns(const std::string& path, const PlyHeader& header,
-                                                        const std::vector<std::string>& names);
+                                                        const std::vector<std::string>& names, PlyFaces* faces = nullptr);
 
 }  // namespace ladderflow

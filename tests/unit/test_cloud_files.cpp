@@ -1,7 +1,8 @@
 // PLY files as Open3D, PCL, CloudCompare and MeshLab write them, byte for
-// byte, in every encoding, read through io.read_cloud; the layouts PCL's
-// PLYReader gets wrong; and the malformed files that must be an error
-// naming the file rather than a wrong cloud.
+// byte, in every encoding, read through io.read_cloud (and, where PCL
+// lays them out right, the same through io.read_cloud_pcl); the layouts
+// PCL's PLYReader gets wrong; and the malformed files that must be an
+// error naming the file rather than a wrong cloud.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -9,6 +10,7 @@
 
 #include "../../plugins/io/ply_file.hpp"
 #include "cloud_file_bytes.hpp"
+#include "ladderflow/single_node.hpp"
 
 using namespace ladderflow;
 using namespace ladderflow::test;
@@ -53,6 +55,13 @@ std::string faces_body(const std::string& format) {
 }
 
 const char* kFacesHeader = "element face 2\nproperty list uchar int vertex_indices\n";
+
+// `path` read by the node `type` alone (io.read_cloud or io.read_cloud_pcl).
+PointCloud read_with(const std::string& type, const std::string& path) {
+  Params params;
+  params.set("path", path);
+  return run_single_node(test::registry(), type, params).at("out").get<PointCloud>();
+}
 
 }  // namespace
 
@@ -127,22 +136,42 @@ TEST_P(PlyFormats, PropertiesPclMisplacesDoNotDisturbTheCoordinates) {
   expect_points(read(file("list.ply", bytes)), kX, kY, kZ);
 }
 
-// Where PCL lays a file out right, ladderflow's own reader (used where it
-// does not) gives the very same values.
+// Where PCL lays a file out right, io.read_cloud_pcl (PCL's PLYReader)
+// gives the very values of io.read_cloud (ladderflow's own reader), and
+// read_ply_vertex_columns beneath it.
 TEST_P(PlyFormats, OwnReaderAgreesWithPcl) {
   auto open3d = xyz("double");
-  open3d.insert(open3d.end(), {{"float", "nx", kNx}, {"uchar", "red", kRed}, {"uchar", "green", kGreen}, {"uchar", "blue", kBlue}});
+  open3d.insert(open3d.end(), {{"float", "nx", kNx}, {"float", "ny", kNy}, {"float", "nz", kNz},
+                               {"uchar", "red", kRed}, {"uchar", "green", kGreen}, {"uchar", "blue", kBlue}});
   const std::vector<std::string> files = {
       file("a.ply", ply(format_, xyz("float"), kPclComments, pcl_camera_header(), pcl_camera_body(format_))),
       file("b.ply", ply(format_, open3d, "", kFacesHeader, faces_body(format_))),
       file("c.ply", ply(format_, {{"float", "intensity", constant(3)}, {"short", "x", {1, 2, 3, 4, 5}},
                                   {"uint", "y", {9, 8, 7, 6, 5}}, {"char", "z", {-1, -2, -3, -4, -5}}}))};
   for (const auto& path : files) {
-    const PointCloud by_pcl = read(path);
-    const auto own = read_ply_vertex_columns(path, read_ply_header(path), {"x", "y", "z"});
-    ASSERT_EQ(by_pcl.size(), own[0].size()) << path;
-    for (std::size_t i = 0; i < own[0].size(); ++i)
-      EXPECT_EQ(by_pcl.points[i], Eigen::Vector3f(own[0][i], own[1][i], own[2][i])) << path << " point " << i;
+    const PointCloud own = read(path), by_pcl = read_with("io.read_cloud_pcl", path);
+    const auto columns = read_ply_vertex_columns(path, read_ply_header(path), {"x", "y", "z"});
+    ASSERT_EQ(by_pcl.size(), own.size()) << path;
+    ASSERT_EQ(columns[0].size(), own.size()) << path;
+    ASSERT_EQ(by_pcl.has_normals(), own.has_normals()) << path;
+    for (std::size_t i = 0; i < own.size(); ++i) {
+      EXPECT_EQ(by_pcl.points[i], own.points[i]) << path << " point " << i;
+      EXPECT_EQ(Eigen::Vector3f(columns[0][i], columns[1][i], columns[2][i]), own.points[i]) << path << " point " << i;
+      if (own.has_normals()) EXPECT_EQ(by_pcl.normals[i], own.normals[i]) << path << " normal " << i;
+    }
+  }
+}
+
+// Where PCL lays a file out wrong, io.read_cloud_pcl says so rather than
+// give shifted values.
+TEST_P(PlyFormats, PclTwinRefusesTheLayoutsPclMisplaces) {
+  const std::string path = file("red_first.ply", ply(format_, {{"uchar", "red", kRed}, {"float", "x", kX}, {"float", "y", kY}, {"float", "z", kZ}}));
+  expect_points(read(path), kX, kY, kZ);
+  try {
+    read_with("io.read_cloud_pcl", path);
+    ADD_FAILURE() << "read";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ": PCL 1.13's PLYReader misplaces the values"), std::string::npos) << e.what();
   }
 }
 

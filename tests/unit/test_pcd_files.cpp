@@ -1,11 +1,13 @@
 // PCD files with coordinates of every datatype among other fields, in
-// every encoding, read through io.read_cloud, and the ASCII bodies PCL's
-// PCDReader reads as zeros without a word.
+// every encoding, read through io.read_cloud and the same through PCL's
+// PCDReader (io.read_cloud_pcl), and the ASCII bodies PCL's PCDReader
+// reads as zeros without a word.
 #include <gtest/gtest.h>
 
 #include <map>
 
 #include "cloud_file_bytes.hpp"
+#include "ladderflow/single_node.hpp"
 
 using namespace ladderflow;
 using namespace ladderflow::test;
@@ -96,6 +98,27 @@ TEST_P(PcdFormats, FloatAndIntegerCoordinates) {
 TEST_P(PcdFormats, MissingCoordinateIsAnErrorNamingTheFile) {
   expect_error(file("no_z.pcd", pcd(data_, {{"x", "F4", kX}, {"y", "F4", kY}, {"intensity", "F4", kZ}})),
                "the file has no 'z' coordinate (its fields: x y intensity)");
+}
+
+TEST_P(PcdFormats, PclReadsTheSamePoints) {
+  const std::vector<double> a = {1, -70000, 5, 123456, -1}, b = {-3, 32000, -1, 0, -32768}, c = {200, 0, 7, 255, 1};
+  const std::vector<std::string> files = {
+      file("d.pcd", pcd(data_, {{"rgb", "U4", constant(16711935)}, {"x", "F8", kX}, {"y", "F8", kY}, {"z", "F8", kZ},
+                                {"normal_x", "F4", kNx}, {"normal_y", "F4", kNy}, {"normal_z", "F4", kNz}, {"curvature", "F4", constant(0.01)}})),
+      file("f.pcd", pcd(data_, {{"intensity", "F4", constant(0.5)}, {"x", "F4", kX}, {"y", "F4", kY}, {"z", "F4", kZ}})),
+      file("i.pcd", pcd(data_, {{"x", "I4", a}, {"y", "I2", b}, {"z", "U1", c}}))};
+  for (const auto& path : files) {
+    Params params;
+    params.set("path", path);
+    const PointCloud by_pcl = run_single_node(test::registry(), "io.read_cloud_pcl", params).at("out").get<PointCloud>();
+    const PointCloud own = read(path);
+    ASSERT_EQ(by_pcl.size(), own.size()) << path;
+    ASSERT_EQ(by_pcl.has_normals(), own.has_normals()) << path;
+    for (std::size_t i = 0; i < own.size(); ++i) {
+      EXPECT_EQ(by_pcl.points[i], own.points[i]) << path << " point " << i;
+      if (own.has_normals()) EXPECT_EQ(by_pcl.normals[i], own.normals[i]) << path << " normal " << i;
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Encodings, PcdFormats, ::testing::Values("ascii", "binary", "binary_compressed"));
