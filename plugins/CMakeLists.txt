@@ -31,8 +31,9 @@ add_library(ladderflow_io_files OBJECT
   io/mesh_file.cpp)
 target_link_libraries(ladderflow_io_files PRIVATE ladderflow_framework Boost::boost)
 set_target_properties(ladderflow_io_files PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-# A bare-points model's normals (mesh_file.cpp) are PCL's NormalEstimation.
-set(LADDERFLOW_IO_PCL_LIBRARIES ${PCL_COMMON_LIBRARIES} ${PCL_SEARCH_LIBRARIES} ${PCL_KDTREE_LIBRARIES} ${PCL_FEATURES_LIBRARIES})
+# A bare-points model's normals (mesh_file.cpp) are PCL's NormalEstimation,
+# compiled from its templates: only pcl_common and FLANN remain.
+set(LADDERFLOW_IO_PCL_LIBRARIES ${PCL_COMMON_LIBRARIES} FLANN::FLANN)
 
 ladderflow_add_plugin(io SOURCES
   io/read_cloud.cpp

@@ -73,6 +73,17 @@ target_compile_definitions(ladderflow_plugin_internal_tests PRIVATE ${PCL_DEFINI
 target_link_libraries(ladderflow_plugin_internal_tests PRIVATE ladderflow_framework ${PCL_LIBRARIES} GTest::gtest_main)
 gtest_discover_tests(ladderflow_plugin_internal_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 
+# io's normal estimation, compiled from PCL's templates in the io plugin,
+# against libpcl_features' own (which this program links).
+add_executable(ladderflow_io_internal_tests support/test_support.cpp unit/test_io_normals.cpp)
+target_include_directories(ladderflow_io_internal_tests PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(ladderflow_io_internal_tests PRIVATE ${PCL_DEFINITIONS}
+  LADDERFLOW_CLI="$<TARGET_FILE:ladderflow>" LADDERFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  LADDERFLOW_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+target_link_libraries(ladderflow_io_internal_tests PRIVATE ladderflow_framework ${PCL_LIBRARIES} GTest::gtest_main)
+add_dependencies(ladderflow_io_internal_tests ladderflow_io)
+gtest_discover_tests(ladderflow_io_internal_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+
 # The Python module's tests (tests/python, pytest), when apps/python found
 # Python 3 and pybind11 and built the module.
 if(TARGET ladderflow_python)

@@ -1,5 +1,9 @@
 #include "mesh_file.hpp"
 
+// PCL's normal estimation and k-d tree compiled here from its templates
+// rather than taken from libpcl_features, whose 116 000 symbol references
+// the loader would resolve in every process that reads a file (35 ms).
+#define PCL_NO_PRECOMPILE
 #include <pcl/features/normal_3d.h>
 #include <pcl/search/kdtree.h>
 

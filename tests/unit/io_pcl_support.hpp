@@ -68,7 +68,9 @@ inline void expect_same(const PointCloud& a, const PointCloud& b, const std::str
   ASSERT_EQ(a.has_normals(), b.has_normals()) << what;
   for (std::size_t i = 0; i < a.size(); ++i) {
     ASSERT_EQ(a.points[i], b.points[i]) << what << ": point " << i;
-    if (a.has_normals()) ASSERT_EQ(a.normals[i], b.normals[i]) << what << ": normal " << i;
+    if (a.has_normals()) {
+      ASSERT_EQ(a.normals[i], b.normals[i]) << what << ": normal " << i;
+    }
   }
 }
 

@@ -157,7 +157,9 @@ TEST_P(PlyFormats, OwnReaderAgreesWithPcl) {
     for (std::size_t i = 0; i < own.size(); ++i) {
       EXPECT_EQ(by_pcl.points[i], own.points[i]) << path << " point " << i;
       EXPECT_EQ(Eigen::Vector3f(columns[0][i], columns[1][i], columns[2][i]), own.points[i]) << path << " point " << i;
-      if (own.has_normals()) EXPECT_EQ(by_pcl.normals[i], own.normals[i]) << path << " normal " << i;
+      if (own.has_normals()) {
+        EXPECT_EQ(by_pcl.normals[i], own.normals[i]) << path << " normal " << i;
+      }
     }
   }
 }

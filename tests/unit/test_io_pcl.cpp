@@ -107,8 +107,12 @@ TEST_F(IoPcl, WrittenCloudsReadBackExactlyThroughBoth) {
         expect_same(pcl_written, cloud, tag + " PCL's, read by own");
       }
       // The same layout as PCL's, byte for byte.
-      if (format == "binary") EXPECT_EQ(slurp(own), slurp(by_pcl)) << tag;
-      if (format == "binary_compressed") EXPECT_LT(slurp(own).size(), cloud.size() * (normals ? 28 : 12)) << tag << ": not compressed";
+      if (format == "binary") {
+        EXPECT_EQ(slurp(own), slurp(by_pcl)) << tag;
+      }
+      if (format == "binary_compressed") {
+        EXPECT_LT(slurp(own).size(), cloud.size() * (normals ? 28 : 12)) << tag << ": not compressed";
+      }
     }
   }
 }

@@ -116,7 +116,9 @@ TEST_P(PcdFormats, PclReadsTheSamePoints) {
     ASSERT_EQ(by_pcl.has_normals(), own.has_normals()) << path;
     for (std::size_t i = 0; i < own.size(); ++i) {
       EXPECT_EQ(by_pcl.points[i], own.points[i]) << path << " point " << i;
-      if (own.has_normals()) EXPECT_EQ(by_pcl.normals[i], own.normals[i]) << path << " normal " << i;
+      if (own.has_normals()) {
+        EXPECT_EQ(by_pcl.normals[i], own.normals[i]) << path << " normal " << i;
+      }
     }
   }
 }
