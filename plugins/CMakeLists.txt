@@ -83,3 +83,17 @@ foreach(family io_files io io_pcl filters features registration verification)
   target_include_directories(ladderflow_${family} PRIVATE ${PCL_INCLUDE_DIRS})
   target_compile_definitions(ladderflow_${family} PRIVATE ${PCL_DEFINITIONS})
 endforeach()
+
+# The dynamic loader resolves every symbol reference of a library it loads
+# for a plugin by searching the plugin's dependencies breadth first, in the
+# order the plugin names them. PCL's libraries are linked with -z now and
+# hold some 230 000 references, most to themselves (pcl_features alone
+# 116 000): naming them first, the largest first, lets each find its own
+# symbols at the head of the search (10 ms of each start-up). Only
+# libraries these plugins load anyway (pcl_segmentation needs them all).
+set(LADDERFLOW_PCL_SEARCH_ORDER ${PCL_FEATURES_LIBRARY} ${PCL_SEGMENTATION_LIBRARY} ${PCL_SAMPLE_CONSENSUS_LIBRARY}
+  ${PCL_FILTERS_LIBRARY} ${PCL_SEARCH_LIBRARY} ${PCL_KDTREE_LIBRARY})
+foreach(family filters features registration verification)
+  target_link_options(ladderflow_${family} PRIVATE "LINKER:--push-state,--no-as-needed" ${LADDERFLOW_PCL_SEARCH_ORDER}
+    "LINKER:--pop-state")
+endforeach()
