@@ -33,6 +33,17 @@ bool parse_boolean(const std::string& text, bool& out) {
   return false;
 }
 
+bool flat_list_text(const RawValue& list, std::string& out) {
+  if (list.kind != RawValue::Kind::Sequence) return false;
+  std::string text = "[";
+  for (const auto& item : list.items) {
+    if (item.kind != RawValue::Kind::Scalar) return false;
+    text += (text.size() > 1 ? ", " : "") + item.scalar;
+  }
+  out = text + "]";
+  return true;
+}
+
 void GraphParams::resolve() {
   // Built in: the folder of the graph file, so a graph can name files
   // beside it whatever the working directory (${graph_dir}/../data/...).
@@ -53,13 +64,8 @@ void GraphParams::resolve() {
     } else if (param.default_value && param.default_value->kind == RawValue::Kind::Sequence) {
       // A list of numbers (a gravity direction) travels as its text
       // "[x, y, z]", as it would come from --param; the node reads it.
-      std::string text = "[";
-      bool scalars = true;
-      for (const auto& item : param.default_value->items) {
-        scalars = scalars && item.kind == RawValue::Kind::Scalar;
-        text += (text.size() > 1 ? ", " : "") + item.scalar;
-      }
-      if (scalars) values_[param.name] = text + "]";
+      std::string text;
+      if (flat_list_text(*param.default_value, text)) values_[param.name] = text;
       else fail(param.where, "graph parameter '" + param.name + "' must have a single value or a flat list as its default");
     } else if (param.default_value && param.default_value->kind != RawValue::Kind::Null) {
       fail(param.where, "graph parameter '" + param.name + "' must have a single value or a flat list as its default");

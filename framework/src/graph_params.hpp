@@ -36,6 +36,10 @@ bool parse_real(const std::string& text, double& out);
 bool parse_integer(const std::string& text, std::int64_t& out);
 bool parse_boolean(const std::string& text, bool& out);
 
+// A flat YAML list as the text --param would give it: "[a, b, c]". False
+// (and `out` untouched) when an item is not a single value.
+bool flat_list_text(const RawValue& list, std::string& out);
+
 // The graph's parameters (defaults, --param overrides, ${name} references
 // between them) and each node's parameters converted to its contract's
 // types and checked against its ranges.

@@ -6,6 +6,7 @@
 // where a scan from scratch runs.
 #include <algorithm>
 
+#include "graph_params.hpp"
 #include "ladderflow/validated_graph.hpp"
 
 namespace ladderflow {
@@ -75,13 +76,7 @@ void validate_tracking(const GraphDef& definition, ValidatedGraph& graph, std::v
     std::string text;
     if (param.second.kind == RawValue::Kind::Scalar) {
       text = param.second.scalar;
-    } else if (param.second.kind == RawValue::Kind::Sequence &&
-               std::all_of(param.second.items.begin(), param.second.items.end(),
-                           [](const RawValue& item) { return item.kind == RawValue::Kind::Scalar; })) {
-      text = "[";
-      for (std::size_t i = 0; i < param.second.items.size(); ++i) text += (i ? ", " : "") + param.second.items[i].scalar;
-      text += "]";
-    } else {
+    } else if (!validation::flat_list_text(param.second, text)) {
       fail(param.second.where, "tracking: params: '" + param.first + "' must be a value or a flat list");
       continue;
     }
