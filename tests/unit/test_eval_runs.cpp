@@ -178,3 +178,21 @@ TEST(EvalRuns, CtrlCStopsAfterTheScanAtHandWithTheSummaryOfWhatWasDone) {
             std::string::npos)
       << text;
 }
+
+TEST(EvalRuns, UsageMistakesAreNamed) {
+  const std::string dir = ladderflow::test::temporary_dir("eval_runs_usage");
+  auto r = run_cli("eval " + graph() + " --scenes " + scene_set() + " --resume");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--resume needs the runs file: --runs FILE.jsonl or --output"), std::string::npos) << r.output;
+  r = run_cli("eval " + graph() + " --scenes " + scene_set() + " --track --repeat 2");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--track runs each sequence once; leave out --repeat"), std::string::npos) << r.output;
+  r = run_cli("eval --merge " + dir + "/a.json");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("eval --merge needs --output ALL.json"), std::string::npos) << r.output;
+  // A runs file with a bad line that is not the last: not a kill's cut, so refused.
+  std::ofstream(dir + "/bad.runs.jsonl") << "not json\n{\"index\": 0}\n";
+  r = run_cli("eval " + graph() + " --scenes " + scene_set() + " --runs " + dir + "/bad.runs.jsonl --resume");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find(dir + "/bad.runs.jsonl:1: not a run record"), std::string::npos) << r.output;
+}

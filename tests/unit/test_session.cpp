@@ -234,3 +234,34 @@ tracking:
       << message;
   EXPECT_NE(message.find("inline.yaml:11:18: tracking: skip names no node 'nowhere'"), std::string::npos) << message;
 }
+
+TEST(GraphTracking, TheTrackingBlocksOwnShapeAndParametersAreChecked) {
+  auto problems = [](const std::string& yaml) {
+    try {
+      graph_from_yaml(yaml);
+    } catch (const GraphError& e) {
+      return std::string(e.what());
+    }
+    return std::string("valid");
+  };
+  const std::string carried = R"(passes: 2
+params:
+  leaf: {default: 0.1}
+nodes:
+  - id: acc
+    type: testing.accumulate
+edges:
+  - {from: acc.out, to: acc.previous, feedback: true, initial: null}
+)";
+  EXPECT_NE(problems(carried + "tracking: [acc]\n").find("inline.yaml:9:11: 'tracking' must be a map with 'passes' and 'skip'"),
+            std::string::npos)
+      << problems(carried + "tracking: [acc]\n");
+  EXPECT_NE(problems(carried + "tracking: {skip: acc}\n").find("'tracking: skip' must be a list of node ids"),
+            std::string::npos);
+  EXPECT_NE(problems(carried + "tracking: {passes: 0}\n").find("'tracking: passes' must be a whole number from 1 to 100"),
+            std::string::npos);
+  EXPECT_NE(problems(carried + "tracking: {when: now}\n").find("unknown key 'when' in 'tracking'"), std::string::npos);
+  const std::string params = problems(carried + "tracking: {params: {leaf: {a: 1}, nowhere: 2}}\n");
+  EXPECT_NE(params.find("tracking: params: 'leaf' must be a value or a flat list"), std::string::npos) << params;
+  EXPECT_NE(params.find("tracking: params sets 'nowhere', which is not a graph parameter"), std::string::npos) << params;
+}

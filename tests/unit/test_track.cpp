@@ -140,4 +140,8 @@ TEST(Tracking, TheTrackCommandWritesALinePerScanAsItGoes) {
   EXPECT_NE(r.output.find("track needs --output OUT.jsonl"), std::string::npos) << r.output;
   r = run_cli("track " + ladder_graph() + " --scenes " + dir + "/none --output " + out);
   EXPECT_EQ(r.status, 1);
+  const std::string empty = ladderflow::test::temporary_dir("track_cli_empty");
+  r = run_cli("track " + ladder_graph() + " --scenes " + empty + " --output " + out);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find(empty + ": no .pcd or .ply scans in this folder"), std::string::npos) << r.output;
 }
