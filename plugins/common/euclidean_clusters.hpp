@@ -15,8 +15,10 @@
 // `Clustering::grid`, the default, finds the same neighbour lists from a
 // grid of cells one batch radius wide (common/radius_grid.hpp: FLANN's
 // lists point for point, without the tree), on the run's workers: each
-// point's list is its own, and the components are then walked in index
-// order, so the clusters are the same for any thread count.
+// query's list is its own, and the lists are merged into disjoint sets a
+// block of queries at a time, so memory holds one block's lists (not every
+// point's: at 50 million random points that was 4 GiB) and the clusters
+// are the same for any thread count.
 #pragma once
 
 #include <pcl/search/flann_search.h>
@@ -25,6 +27,7 @@
 #include <pcl/segmentation/extract_clusters.h>
 
 #include <algorithm>
+#include <memory>
 #include <numeric>
 #include <vector>
 
@@ -36,35 +39,55 @@ namespace ladderflow {
 
 namespace detail {
 
-// Connected components of "closer than link_distance(min of the two
-// ranges)", from neighbour lists found a batch at a time: queries are
-// grouped by the radius they need (within 25%), so near, dense points do
-// not pay for the far ones' wider search.
-// Connected components of the neighbour lists, seeds in index order.
-inline std::vector<std::vector<int>> components(const std::vector<std::vector<int>>& neighbours, int min_size) {
-  const std::size_t n = neighbours.size();
-  std::vector<char> visited(n, 0);
-  std::vector<std::vector<int>> clusters;
-  for (std::size_t seed = 0; seed < n; ++seed) {
-    if (visited[seed]) continue;
-    std::vector<int> cluster{static_cast<int>(seed)};
-    visited[seed] = 1;
-    for (std::size_t next = 0; next < cluster.size(); ++next)
-      for (int j : neighbours[cluster[next]])
-        if (!visited[j]) visited[j] = 1, cluster.push_back(j);
-    if (static_cast<int>(cluster.size()) >= min_size) {
-      std::sort(cluster.begin(), cluster.end());
-      clusters.push_back(std::move(cluster));
-    }
+// Points joined as their links are found (union by the smaller index,
+// path halving): the components are the same whatever order the links
+// come in, and no point's whole neighbour list is ever held.
+class DisjointSets {
+ public:
+  explicit DisjointSets(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
+  int find(int i) {
+    while (parent_[i] != i) i = parent_[i] = parent_[parent_[i]];
+    return i;
   }
+  void unite(int a, int b) {
+    a = find(a), b = find(b);
+    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
+  }
+  std::size_t size() const { return parent_.size(); }
+
+ private:
+  std::vector<int> parent_;
+};
+
+// The components of at least min_size points, each in index order, in the
+// order of their smallest index.
+inline std::vector<std::vector<int>> components(DisjointSets& sets, int min_size) {
+  const int n = static_cast<int>(sets.size());
+  std::vector<int> cluster_of(n, -1);
+  std::vector<std::vector<int>> clusters;
+  for (int i = 0; i < n; ++i) {
+    int& c = cluster_of[sets.find(i)];
+    if (c < 0) c = static_cast<int>(clusters.size()), clusters.emplace_back();
+    clusters[c].push_back(i);
+  }
+  clusters.erase(std::remove_if(clusters.begin(), clusters.end(),
+                                [&](const std::vector<int>& c) { return static_cast<int>(c.size()) < min_size; }),
+                 clusters.end());
   return clusters;
 }
 
-// Calls search(queries, radius) for each batch of points whose link
-// distances are within 25% of each other; it appends each query's
-// neighbours j (j != query, closer than the link distance) to neighbours.
+// Queries per block: the neighbour lists of one block are held at a time.
+constexpr std::size_t kQueryBlock = 16384;
+
+// Connected components of "closer than link_distance(min of the two
+// ranges)", from neighbour lists found a batch at a time: queries are
+// grouped by the radius they need (within 25%), so near, dense points do
+// not pay for the far ones' wider search. search(queries, radius, keep)
+// calls keep(q, j, squared) for the neighbours j of queries[q] (from
+// several threads at once, each q from one); the lists of a block of
+// queries are merged into the components before the next block is asked.
 template <class Search>
-std::vector<std::vector<int>> batched_neighbours(const PointCloud& cloud, double tolerance_m, double tolerance_per_m, Search&& search) {
+DisjointSets linked_components(const PointCloud& cloud, double tolerance_m, double tolerance_per_m, Search&& search) {
   const auto link_distance = [&](double range) { return std::max(tolerance_m, tolerance_per_m * range); };
   const std::size_t n = cloud.size();
   std::vector<double> range(n);
@@ -73,32 +96,38 @@ std::vector<std::vector<int>> batched_neighbours(const PointCloud& cloud, double
   std::iota(by_radius.begin(), by_radius.end(), 0);
   if (tolerance_per_m > 0)  // a fixed tolerance is one batch, in any order
     std::sort(by_radius.begin(), by_radius.end(), [&](int a, int b) { return range[a] < range[b] || (range[a] == range[b] && a < b); });
-  std::vector<std::vector<int>> neighbours(n);
+  DisjointSets sets(n);
+  std::vector<std::vector<int>> found;
   for (std::size_t first = 0; first < n;) {
     const double radius = link_distance(range[by_radius[first]]) * 1.25;
     std::size_t last = first;
     while (last < n && link_distance(range[by_radius[last]]) <= radius) ++last;
-    const std::vector<int> queries(by_radius.begin() + static_cast<long>(first), by_radius.begin() + static_cast<long>(last));
-    const auto keep = [&](int i, int j, float squared) {
-      const double limit = link_distance(std::min(range[i], range[j]));
-      if (j != i && squared <= limit * limit) neighbours[i].push_back(j);
-    };
-    search(queries, link_distance(range[by_radius[last - 1]]), keep);
+    const double batch_radius = link_distance(range[by_radius[last - 1]]);
+    for (std::size_t block = first; block < last; block += kQueryBlock) {
+      const std::vector<int> queries(by_radius.begin() + static_cast<long>(block),
+                                     by_radius.begin() + static_cast<long>(std::min(last, block + kQueryBlock)));
+      found.assign(queries.size(), {});
+      const auto keep = [&](std::size_t q, int j, float squared) {
+        const int i = queries[q];
+        const double limit = link_distance(std::min(range[i], range[j]));
+        if (j != i && squared <= limit * limit) found[q].push_back(j);
+      };
+      search(queries, batch_radius, keep);
+      for (std::size_t q = 0; q < queries.size(); ++q)
+        for (int j : found[q]) sets.unite(queries[q], j);
+    }
     first = last;
   }
-  return neighbours;
+  return sets;
 }
 
-// Connected components of "closer than link_distance(min of the two
-// ranges)", from neighbour lists found a batch at a time: queries are
-// grouped by the radius they need (within 25%), so near, dense points do
-// not pay for the far ones' wider search.
+// The neighbour lists from FLANN's k-d tree.
 inline std::vector<std::vector<int>> batch_clusters(const PointCloud& cloud, double tolerance_m, double tolerance_per_m,
                                                     int min_size) {
   const auto pcl_cloud = pcl_bridge::to_pcl(cloud);
   pcl::search::FlannSearch<pcl::PointXYZ> index(false);
   index.setInputCloud(pcl_cloud);
-  const auto neighbours = batched_neighbours(cloud, tolerance_m, tolerance_per_m, [&](const std::vector<int>& queries, double radius, auto& keep) {
+  DisjointSets sets = linked_components(cloud, tolerance_m, tolerance_per_m, [&](const std::vector<int>& queries, double radius, auto& keep) {
     std::vector<pcl::Indices> found;
     std::vector<std::vector<float>> squared;
     // The queries as a cloud of their own: PCL 1.13's FlannSearch sizes its
@@ -109,25 +138,25 @@ inline std::vector<std::vector<int>> batch_clusters(const PointCloud& cloud, dou
     for (int q : queries) query_points.push_back((*pcl_cloud)[q]);
     index.radiusSearch(query_points, pcl::Indices(), radius, found, squared);
     for (std::size_t q = 0; q < queries.size(); ++q)
-      for (std::size_t k = 0; k < found[q].size(); ++k) keep(queries[q], found[q][k], squared[q][k]);
+      for (std::size_t k = 0; k < found[q].size(); ++k) keep(q, found[q][k], squared[q][k]);
   });
-  return components(neighbours, min_size);
+  return components(sets, min_size);
 }
 
-// The same lists from a grid one batch radius wide, the queries of a batch
-// on the run's workers (each writes only its own points' lists).
+// The same lists from a grid one batch radius wide, the queries of a block
+// on the run's workers (each writes only its own queries' lists).
 inline std::vector<std::vector<int>> grid_clusters(const PointCloud& cloud, double tolerance_m, double tolerance_per_m, int min_size,
                                                    int threads) {
-  const auto neighbours = batched_neighbours(cloud, tolerance_m, tolerance_per_m, [&](const std::vector<int>& queries, double radius, auto& keep) {
-    const RadiusGrid grid(cloud.points, radius);
+  std::unique_ptr<RadiusGrid> grid;
+  double grid_radius = -1;
+  DisjointSets sets = linked_components(cloud, tolerance_m, tolerance_per_m, [&](const std::vector<int>& queries, double radius, auto& keep) {
+    if (radius != grid_radius) grid = std::make_unique<RadiusGrid>(cloud.points, radius), grid_radius = radius;
     parallel_ranges(queries.size(), threads, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t q = begin; q < end; ++q) {
-        const int i = queries[q];
-        grid.visit_within(cloud.points[i], radius, [&](int j, float squared) { keep(i, j, squared); });
-      }
+      for (std::size_t q = begin; q < end; ++q)
+        grid->visit_within(cloud.points[queries[q]], radius, [&](int j, float squared) { keep(q, j, squared); });
     }, 512);
   });
-  return components(neighbours, min_size);
+  return components(sets, min_size);
 }
 
 inline std::vector<std::vector<int>> pcl_clusters(const PointCloud& cloud, double tolerance_m, int min_size) {
