@@ -81,6 +81,8 @@ nodes:
     params: {radius_m: 0.03, viewpoint_m: [0, 0, 0]}
   - id: start
     type: geometry.select_pose
+  - id: floor                    # the plane removal's floor; when tracking skips it, the level frame's
+    type: geometry.select_scalar
   - id: refine
     type: registration.icp_cloud
     params: {distances_m: "${refine_distances_m}", iterations: 5, max_source_points: 1000}
@@ -119,15 +121,17 @@ edges:
   - start.pose -> refine.initial
   - model.cloud -> refine.model
   - fine_normals.out -> refine.scene
-  - planes.floor_z_m -> refine.floor_z
+  - floor.value -> refine.floor_z
   - model.cloud -> verify.model
   - fine_downsample.out -> verify.scene
   - refine.pose -> verify.pose
   - hypotheses.found -> verify.hypothesis
   - scan.out -> verify.view
   - level.sensor_from_level -> verify.sensor_from_level
-  - planes.floor_z_m -> verify.floor_z
+  - floor.value -> verify.floor_z
   - model.cloud -> roi.model
+  - planes.floor_z_m -> floor.preferred
+  - level.floor_z_m -> floor.fallback
   - level.sensor_from_level -> to_sensor.a
   - refine.pose -> to_sensor.b
   - level.sensor_from_level -> rough_to_sensor.a
@@ -142,12 +146,14 @@ edges:
   - {from: refine.pose, to: start.preferred, feedback: true, initial: null, next_scan_if: verify.found}
 
 # A scan with a prior from the last one: one fine pass at the prior, and
-# the global search (the candidate filters and the hypotheses) does not
-# run. When verify does not confirm it, the scan is detected from scratch.
+# the global search (the crop, the 3 cm voxels, the planes, the candidate
+# filters and the hypotheses) does not run; the floor is the one the level
+# frame fitted. When verify does not confirm it, the scan is detected from
+# scratch.
 tracking:
   passes: 1
   params: {refine_distances_m: [0.25, 0.1, 0.04, 0.02]}   # the sensor moved since the last scan: a wider first step
-  skip: [veil, nonplanar, patches, noise, planar_downsample, hypotheses, rough_to_sensor]
+  skip: [search_volume, downsample, planes, veil, nonplanar, patches, noise, planar_downsample, hypotheses, rough_to_sensor]
 
 outputs:
   pose: to_sensor.pose

@@ -17,6 +17,7 @@ ladderflow_add_plugin(geometry SOURCES
   geometry/transform_cloud.cpp
   geometry/compose_poses.cpp
   geometry/select_pose.cpp
+  geometry/select_scalar.cpp
   geometry/ladder_description.cpp
   geometry/gravity_frame.cpp)
 

@@ -9,12 +9,14 @@
 // still snapped to the floor when a floor plane lies within
 // `floor_snap_deg` of it: the ladder stands on the floor, and a slightly
 // sloped floor or an IMU a degree off must not put its foot in the air.
-// `json` says which was used and how sure it is (the result's `gravity`).
+// `json` says which was used and how sure it is (the result's `gravity`);
+// `floor_z_m` is the floor's height when gravity came from the floor (a
+// tracked scan needs nothing else of the planes).
 //
 //   - id: level
 //     type: geometry.gravity_frame
 //     params: {gravity: "${gravity}", seed: "${seed}"}
-//   edges: [scan.out -> level.in]      # level.out, level.sensor_from_level
+//   edges: [scan.out -> level.in]      # level.out, level.sensor_from_level, level.floor_z_m
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -53,6 +55,8 @@ class GravityFrame : public Node {
     c.output("level_from_sensor", PortType::Pose, "T_level_sensor (a rotation)");
     c.output("sensor_from_level", PortType::Pose, "T_sensor_level, to bring level-frame poses back to the sensor frame");
     c.output("json", PortType::String, "the gravity used: source, direction in the sensor frame, confidence");
+    c.output("floor_z_m", PortType::Scalar,
+             "the floor's height in the level frame when gravity came from it (auto, or given and snapped); NaN otherwise");
     c.string("gravity", std::string("auto"), "gravity in the sensor frame, [x, y, z] (only its direction counts), or auto");
     c.real("max_tilt_deg", 50, "auto: the floor is looked for within this angle of the sensor's z").range(0, 90).with_unit("deg");
     c.real("floor_snap_deg", 5, "a given gravity is replaced by the floor's normal when one lies this close (0: never)")
@@ -125,6 +129,8 @@ class GravityFrame : public Node {
     context.output("level_from_sensor", level);
     context.output("sensor_from_level", sensor);
     context.output("json", json.str());
+    // The floor fitted to every point within 3 cm, level by construction: up is its normal.
+    context.output("floor_z_m", estimate.source == "floor" ? -estimate.floor_height_m : std::nan(""));
   }
 
  private:

@@ -10,28 +10,18 @@
 //   edges:
 //     - hypotheses.pose -> start.fallback
 //     - {from: refine.pose, to: start.preferred, feedback: true, initial: null}
-#include "ladderflow/plugin.hpp"
+#include "select_value.hpp"
 
 namespace ladderflow {
 namespace {
 
+const SelectPorts kPorts{"geometry.select_pose", "The preferred pose if given, else the fallback.", PortType::Pose, "pose",
+                         "a pose"};
+
 class SelectPose : public Node {
  public:
-  static Contract contract() {
-    Contract c("geometry.select_pose", "The preferred pose if given, else the fallback.");
-    c.optional_input("preferred", PortType::Pose, "used when it has a value");
-    c.optional_input("fallback", PortType::Pose, "used otherwise");
-    c.output("pose", PortType::Pose, "the pose chosen");
-    c.output("used_preferred", PortType::Boolean, "whether it was the preferred one");
-    return c;
-  }
-
-  void process(ProcessContext& context) override {
-    const bool preferred = context.has_input("preferred");
-    if (!preferred && !context.has_input("fallback")) throw std::runtime_error("neither 'preferred' nor 'fallback' has a pose");
-    context.set_output("pose", context.input_value(preferred ? "preferred" : "fallback"));
-    context.output("used_preferred", preferred);
-  }
+  static Contract contract() { return select_contract(kPorts); }
+  void process(ProcessContext& context) override { select_process(kPorts, context); }
 };
 
 }  // namespace

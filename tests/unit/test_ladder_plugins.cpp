@@ -2,6 +2,7 @@
 // answers are known.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "../support/test_support.hpp"
@@ -209,6 +210,20 @@ TEST(SelectPose, PrefersThePreferredWhenGiven) {
   Params params;
   EXPECT_EQ(run("geometry.select_pose", params, {{"fallback", Value::of(b)}}).at("pose").get<Pose>().matrix(0, 3), 2);
   EXPECT_EQ(run("geometry.select_pose", params, {{"fallback", Value::of(b)}, {"preferred", Value::of(a)}}).at("pose").get<Pose>().matrix(0, 3), 1);
+}
+
+TEST(SelectScalar, PrefersThePreferredEvenWhenItIsNaNAndFailsWithNeither) {
+  Params params;
+  EXPECT_EQ(run("geometry.select_scalar", params, {{"fallback", Value::of(-1.5)}}).at("value").get<double>(), -1.5);
+  const auto chosen = run("geometry.select_scalar", params, {{"fallback", Value::of(-1.5)}, {"preferred", Value::of(std::nan(""))}});
+  EXPECT_TRUE(std::isnan(chosen.at("value").get<double>()));  // the planes ran and found no floor: that is their answer
+  EXPECT_TRUE(chosen.at("used_preferred").get<bool>());
+  try {
+    run("geometry.select_scalar", params, {});
+    ADD_FAILURE() << "no input must fail";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("neither 'preferred' nor 'fallback' has a value"), std::string::npos) << e.what();
+  }
 }
 
 TEST(LadderDescription, RungsPitchWidthAndLeanOfTheDefaultLadder) {
