@@ -87,9 +87,44 @@ gtest_discover_tests(ladderflow_io_internal_tests DISCOVERY_TIMEOUT 60 NO_PRETTY
 # The Python module's tests (tests/python, pytest), when apps/python found
 # Python 3 and pybind11 and built the module.
 if(TARGET ladderflow_python)
-  add_test(NAME PythonModule COMMAND ${LADDERFLOW_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
-  set_tests_properties(PythonModule PROPERTIES TIMEOUT 900 ENVIRONMENT
+  set(python_test_environment
     "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;LADDERFLOW_SOURCE_DIR=${PROJECT_SOURCE_DIR};LADDERFLOW_BUILD_DIR=${PROJECT_BINARY_DIR};LADDERFLOW_CMAKE=${CMAKE_COMMAND}")
+  set(python_test_capture "")
+  if(LADDERFLOW_SANITIZE)
+    # The interpreter is not instrumented, the module is: ASan's runtime
+    # must come first (LD_PRELOAD), and libstdc++ with it, or ASan's
+    # __cxa_throw interceptor, resolved when the runtime starts, finds no
+    # __cxa_throw (python links no libstdc++) and the module's first
+    # exception is a CHECK failure. CPython does not free everything at
+    # exit, so no leak check in it (nor in the CLI it starts; the other
+    # tests check those). --capture=sys: a sanitizer's report on fd 2 is
+    # not lost in pytest's capture when the process stops.
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      set(asan_runtime_name libasan.so)
+    else()
+      set(asan_runtime_name libclang_rt.asan-${CMAKE_SYSTEM_PROCESSOR}.so)
+    endif()
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=${asan_runtime_name}
+                    OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so
+                    OUTPUT_VARIABLE cxx_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+    if(IS_ABSOLUTE "${asan_runtime}" AND EXISTS "${asan_runtime}" AND IS_ABSOLUTE "${cxx_runtime}" AND EXISTS "${cxx_runtime}")
+      list(APPEND python_test_environment "LD_PRELOAD=${asan_runtime} ${cxx_runtime}")
+    else()
+      message(WARNING "PythonModule: the sanitizer runtime (${asan_runtime_name}) or libstdc++ was not found, "
+                      "the instrumented module cannot be loaded into python")
+    endif()
+    set(python_test_capture --capture=sys)
+  endif()
+  add_test(NAME PythonModule COMMAND ${LADDERFLOW_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${python_test_capture}
+           ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(PythonModule PROPERTIES TIMEOUT 900 ENVIRONMENT "${python_test_environment}")
+  if(LADDERFLOW_SANITIZE AND CMAKE_VERSION VERSION_LESS 3.22)
+    set_property(TEST PythonModule APPEND PROPERTY ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  elseif(LADDERFLOW_SANITIZE)
+    # After the caller's own ASAN_OPTIONS (the last of a flag counts).
+    set_tests_properties(PythonModule PROPERTIES ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
+  endif()
 else()
   message(STATUS "tests/python is not registered: the Python module is not built")
 endif()
