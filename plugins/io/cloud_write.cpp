@@ -78,7 +78,8 @@ std::string pcd_binary(const PointCloud& cloud) {
   const std::size_t fields = field_count(cloud);
   std::string body(cloud.size() * fields * 4, '\0');
   if (fields == 3) {
-    std::memcpy(body.data(), cloud.points.data()->data(), body.size());
+    // An empty cloud has no first point to take the address of.
+    if (!cloud.points.empty()) std::memcpy(body.data(), cloud.points.front().data(), body.size());
     return body;
   }
   char* out = body.data();
