@@ -79,8 +79,41 @@ class RadiusGrid {
   // to `q` below `radius_m` squared (as float), in no particular order.
   template <class Visit>
   void visit_within(const Eigen::Vector3f& q, double radius_m, Visit&& visit) const {
-    if (index_.empty() || !q.allFinite()) return;
     const float limit = static_cast<float>(radius_m * radius_m);
+    scan(q, radius_m, [&](std::size_t k, float d) {
+      if (d < limit) visit(static_cast<int>(index_[k]), d);
+      return false;
+    });
+  }
+
+  // Whether some point's squared distance to `q` (as FLANN sums it) is at
+  // most radius_m squared: what "its nearest neighbour is within radius_m"
+  // says of FLANN's nearest, without finding the nearest. Stops at the first.
+  bool any_within(const Eigen::Vector3f& q, double radius_m) const {
+    const double limit = radius_m * radius_m;
+    bool found = false;
+    scan(q, radius_m, [&](std::size_t, float d) { return found = d <= limit; });
+    return found;
+  }
+
+  // The neighbours of `q` within `radius_m`, sorted as FLANN sorts them
+  // (by squared distance, then index).
+  void within(const Eigen::Vector3f& q, double radius_m, std::vector<int>& indices, std::vector<float>& squared) const {
+    scratch_.clear();
+    visit_within(q, radius_m, [&](int i, float d) { scratch_.emplace_back(d, i); });
+    std::sort(scratch_.begin(), scratch_.end());
+    indices.resize(scratch_.size());
+    squared.resize(scratch_.size());
+    for (std::size_t k = 0; k < scratch_.size(); ++k) squared[k] = scratch_[k].first, indices[k] = scratch_[k].second;
+  }
+
+ private:
+  // Calls look(k, squared distance) for every point in the cells that
+  // `radius_m` reaches around `q` (k: its place in the grid's order) until
+  // look returns true.
+  template <class Look>
+  void scan(const Eigen::Vector3f& q, double radius_m, Look&& look) const {
+    if (index_.empty() || !q.allFinite()) return;
     // Cells within reach: one each way for the radius the grid was made for.
     const int reach = radius_m * 1.01 <= cell_ ? 1 : static_cast<int>(std::ceil(radius_m * 1.01 / cell_));
     const int cx = cell(q.x(), lo_.x(), nx_ + reach), cy = cell(q.y(), lo_.y(), ny_ + reach);
@@ -98,23 +131,11 @@ class RadiusGrid {
           d += dx * dx;
           d += dy * dy;
           d += dz * dz;
-          if (d < limit) visit(static_cast<int>(index_[k]), d);
+          if (look(k, d)) return;
         }
       }
   }
 
-  // The neighbours of `q` within `radius_m`, sorted as FLANN sorts them
-  // (by squared distance, then index).
-  void within(const Eigen::Vector3f& q, double radius_m, std::vector<int>& indices, std::vector<float>& squared) const {
-    scratch_.clear();
-    visit_within(q, radius_m, [&](int i, float d) { scratch_.emplace_back(d, i); });
-    std::sort(scratch_.begin(), scratch_.end());
-    indices.resize(scratch_.size());
-    squared.resize(scratch_.size());
-    for (std::size_t k = 0; k < scratch_.size(); ++k) squared[k] = scratch_[k].first, indices[k] = scratch_[k].second;
-  }
-
- private:
   // Clamped far outside the table (the int must not overflow): a query
   // there finds no column in reach.
   int cell(float v, float lo, int count) const {

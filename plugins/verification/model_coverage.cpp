@@ -33,6 +33,7 @@
 #include "../common/nearest_distances.hpp"
 #include "../common/parallel.hpp"
 #include "../common/pcl_conversions.hpp"
+#include "../common/points_within.hpp"
 #include "../common/sensor_view.hpp"
 #include "../common/visible_model.hpp"
 #include "ladderflow/plugin.hpp"
@@ -107,6 +108,9 @@ class ModelCoverage : public Node {
     c.real("shift_margin", 0.05, "a shifted pose fitting better by more than this refuses the pose; within it, the "
            "origin along the rails is ambiguous").range(0, 1);
     c.integer("min_end_samples", 5, "fewer samples beyond the rails' ends in view do not judge them").range(1, 1e9);
+    c.string("search", std::string("grid"),
+             "grid or flann: how a scene point near a model point is looked for, in a grid that stops at the first "
+             "one found or as FLANN's nearest neighbour (the same counts)");
     return c;
   }
 
@@ -125,6 +129,9 @@ class ModelCoverage : public Node {
     shift_check_ = p.boolean("shift_check");
     shift_margin_ = p.real("shift_margin");
     min_end_samples_ = static_cast<std::size_t>(p.integer("min_end_samples"));
+    const std::string search = p.string("search");
+    if (search != "grid" && search != "flann") throw std::invalid_argument("search must be grid or flann, not '" + search + "'");
+    search_ = search == "flann" ? PointsWithin::Search::flann : PointsWithin::Search::grid;
   }
 
   void process(ProcessContext& context) override {
@@ -142,7 +149,6 @@ class ModelCoverage : public Node {
     if (context.has_input("hypothesis") && !context.input<bool>("hypothesis"))
       return finish(false, 0.0, "no ladder-shaped cluster in the scan");
     if (scene.size() == 0) return finish(false, 0.0, "no scene points near the pose");
-    const NearestDistances<pcl::PointXYZ> nearest(pcl_bridge::to_pcl(scene));
     const LadderDimensions dims = ladder_dimensions(model.points);
     std::unique_ptr<SensorView> view;
     Eigen::Matrix3f to_sensor_frame = Eigen::Matrix3f::Identity();
@@ -160,6 +166,7 @@ class ModelCoverage : public Node {
     for (const auto& p : model.points)
       widest = std::max(widest, inlier_at((pose * p.cast<double>().homogeneous()).head<3>().cast<float>()));
     const std::vector<Eigen::Vector3f> holes = hole_samples(model, widest);
+    const PointsWithin nearest(scene, widest, search_);
     // The rails' face toward the sensor: samples inside a rail would be hidden by its own front.
     const Eigen::Vector3d to_sensor = -(pose.topLeftCorner<3, 3>().transpose() * pose.topRightCorner<3, 1>());
     const std::vector<Eigen::Vector3f> ends = end_samples(dims, to_sensor.y() >= 0 ? dims.front_y : dims.back_y);
@@ -260,7 +267,7 @@ class ModelCoverage : public Node {
     Eigen::Matrix3f to_sensor_frame;
   };
 
-  Judgement judge(const PointCloud& model, const Eigen::Matrix4d& pose, const NearestDistances<pcl::PointXYZ>& nearest,
+  Judgement judge(const PointCloud& model, const Eigen::Matrix4d& pose, const PointsWithin& nearest,
                   const Sight& sight, const std::vector<Eigen::Vector3f>& holes,
                   const std::vector<Eigen::Vector3f>& ends) const {
     Judgement j;
@@ -284,11 +291,7 @@ class ModelCoverage : public Node {
       if (in_sight(p, &j.hidden, &j.unsampled)) expected.push_back(p);
     }
     j.expected = expected.size();
-    const std::vector<float> squared = nearest.squared_at(expected);
-    for (std::size_t k = 0; k < expected.size(); ++k) {
-      const double r = inlier_at(expected[k]);
-      j.confirmed += squared[k] <= r * r;
-    }
+    j.confirmed = filled(nearest, expected);
     // The holes: scene points there mean a surface where the model is open.
     // Holes the model itself hides (behind the near rail, seen near edge
     // on) are not judged: the scan cannot show them open.
@@ -318,14 +321,9 @@ class ModelCoverage : public Node {
     return j;
   }
 
-  std::size_t filled(const NearestDistances<pcl::PointXYZ>& nearest, const std::vector<Eigen::Vector3f>& points) const {
-    const std::vector<float> squared = nearest.squared_at(points);
-    std::size_t count = 0;
-    for (std::size_t k = 0; k < points.size(); ++k) {
-      const double r = inlier_at(points[k]);
-      count += squared[k] <= r * r;
-    }
-    return count;
+  // How many of `points` have a scene point within the inlier distance at their range.
+  std::size_t filled(const PointsWithin& nearest, const std::vector<Eigen::Vector3f>& points) const {
+    return nearest.count(points, [&](const Eigen::Vector3f& p) { return inlier_at(p); });
   }
 
   // Grid points on the model's plane y = 0, inside its x-z extent, farther
@@ -366,6 +364,7 @@ class ModelCoverage : public Node {
          max_hole_occupancy_ = 0.25, margin_ = 0.25, shift_margin_ = 0.05;
   std::size_t min_visible_ = 150, min_hole_samples_ = 60, min_end_samples_ = 5;
   bool shift_check_ = true;
+  PointsWithin::Search search_ = PointsWithin::Search::grid;
 };
 
 }  // namespace

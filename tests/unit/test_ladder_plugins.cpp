@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <nlohmann/json.hpp>
 
 #include "../support/test_support.hpp"
@@ -178,6 +179,44 @@ TEST(ModelCoverage, AcceptsALadderAndRejectsAWall) {
              {"hypothesis", Value::of(false)}});
   EXPECT_FALSE(out.at("found").get<bool>());
   EXPECT_EQ(out.at("reason").get<std::string>(), "no ladder-shaped cluster in the scan");
+}
+
+TEST(ModelCoverage, TheGridAndFlannCountTheSameConfirmedPointsAndFilledHoles) {
+  const Model model = ladder_model();
+  const Eigen::Matrix4d truth = facing_pose(3.0, 0.4, 75, -1.2);
+  // A noisy scan of the ladder, a patch of wall through its lower holes and scattered clutter.
+  PointCloud scene = visible_scan(model, truth);
+  std::mt19937 random(7);
+  std::normal_distribution<float> noise(0.f, 0.01f);
+  for (auto& p : scene.points) p += Eigen::Vector3f(noise(random), noise(random), noise(random));
+  for (double y = 0.2; y <= 0.6; y += 0.01)
+    for (double z = -1.2; z < -0.4; z += 0.01) scene.points.emplace_back(3.0 + 0.01 * std::sin(10 * y), y, z);
+  std::uniform_real_distribution<float> around(-1.5f, 1.5f);
+  for (int k = 0; k < 3000; ++k) scene.points.emplace_back(3.0f + around(random), 0.4f + around(random), 0.3f + around(random));
+  Params grid, flann;
+  flann.set("search", std::string("flann"));
+  for (const double along : {0.0, 0.02, 0.06, 0.3}) {
+    for (const double across : {0.0, 0.04}) {
+      Eigen::Matrix4d pose = truth;
+      pose.topRightCorner<3, 1>() += along * truth.block<3, 1>(0, 2) + across * truth.block<3, 1>(0, 0);
+      const std::map<std::string, Value> inputs{
+          {"model", Value::cloud_with_normals(model.cloud)}, {"scene", Value::of(scene)}, {"pose", Value::of(Pose{pose})}};
+      const auto a = run("verification.model_coverage", grid, inputs), b = run("verification.model_coverage", flann, inputs);
+      EXPECT_EQ(a.at("reason").get<std::string>(), b.at("reason").get<std::string>()) << "along " << along << " across " << across;
+      EXPECT_EQ(a.at("score").get<double>(), b.at("score").get<double>());
+      EXPECT_EQ(a.at("found").get<bool>(), b.at("found").get<bool>());
+      EXPECT_EQ(a.at("origin").get<std::string>(), b.at("origin").get<std::string>());
+    }
+  }
+  Params wrong;
+  wrong.set("search", std::string("kdtree"));
+  try {
+    run("verification.model_coverage", wrong,
+        {{"model", Value::cloud_with_normals(model.cloud)}, {"scene", Value::of(scene)}, {"pose", Value::of(Pose{truth})}});
+    ADD_FAILURE() << "an unknown search must be refused";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("search must be grid or flann, not 'kdtree'"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ModelCoverage, DoesNotJudgeHolesTheLadderHidesEdgeOn) {
