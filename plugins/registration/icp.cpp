@@ -23,6 +23,7 @@
 #include <pcl/registration/icp.h>
 
 #include "../common/pcl_conversions.hpp"
+#include "../common/pcl_quiet.hpp"
 #include "feature_icp.hpp"
 #include "ladderflow/plugin.hpp"
 
@@ -102,7 +103,11 @@ class Icp : public Node {
     icp.setMaximumIterations(iterations_);
     icp.setTransformationEpsilon(epsilon_);
     pcl::PointCloud<pcl::PointXYZ> aligned;
-    icp.align(aligned, initial);
+    {
+      const QuietPcl quiet;
+      icp.align(aligned, initial);
+    }
+    if (!icp.hasConverged()) context.note("ICP did not converge (too few key-point pairs within the correspondence distance)");
     context.output("pose", Pose{icp.getFinalTransformation().cast<double>()});
     context.output("fitness", icp.getFitnessScore());
     context.output("converged", icp.hasConverged());

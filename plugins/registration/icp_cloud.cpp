@@ -14,6 +14,7 @@
 
 #include "../common/depth_buffer.hpp"
 #include "../common/pcl_conversions.hpp"
+#include "../common/pcl_quiet.hpp"
 #include "batch_correspondences.hpp"
 #include "../common/visible_model.hpp"
 #include "ladderflow/plugin.hpp"
@@ -126,9 +127,16 @@ class IcpCloud : public Node {
         icp.setMaximumIterations(iterations_);
         icp.setTransformationEpsilon(1e-10);
         pcl::PointCloud<pcl::PointNormal> aligned;
-        icp.align(aligned);
+        {
+          const QuietPcl quiet;
+          icp.align(aligned);
+        }
         converged = icp.hasConverged();
-        if (!converged) break;
+        if (!converged) {
+          context.note("the ICP step at " + std::to_string(static_cast<int>(std::lround(distance * 1000))) +
+                       " mm found too few point pairs: stopped there");
+          break;
+        }
         pose = icp.getFinalTransformation().cast<double>() * pose;
         rms = std::sqrt(icp.getFitnessScore(distance));
       }

@@ -159,6 +159,25 @@ TEST(IcpCloud, RefinesAnOffsetStartAndSnapsToTheFloor) {
   EXPECT_NEAR(pose(2, 3), -1.1, 1e-9);
 }
 
+TEST(IcpCloud, AStepWithTooFewPairsStopsWithoutPclWritingToStderr) {
+  const Model model = ladder_model(8000);
+  const Eigen::Matrix4d truth = facing_pose(2.0, -0.2, 100, -1.1);
+  Eigen::Matrix4d far = truth;
+  far(1, 3) += 2.0;  // the scan two metres beside where the start puts the model
+  Params normals_params;
+  const PointCloud scene = run("features.normals", normals_params, {{"in", Value::of(visible_scan(model, far))}}).at("out").get<PointCloud>();
+  Params params;
+  params.set("distances_m", std::vector<double>{0.02});
+  testing::internal::CaptureStderr();
+  const auto out = run("registration.icp_cloud", params,
+                       {{"model", Value::cloud_with_normals(model.cloud)}, {"scene", Value::cloud_with_normals(scene)},
+                        {"initial", Value::of(Pose{truth})}});
+  const std::string printed = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(printed, "");
+  EXPECT_FALSE(out.at("converged").get<bool>());
+  EXPECT_TRUE(out.at("pose").get<Pose>().matrix.isApprox(truth, 1e-9));
+}
+
 TEST(ModelCoverage, AcceptsALadderAndRejectsAWall) {
   const Model model = ladder_model();
   const Eigen::Matrix4d pose = facing_pose(2.0, 0.0, 90, -1.2);
