@@ -31,15 +31,16 @@ class SensorView {
   // field of view is read from all of them.
   // The cells of the returns are found on `threads` workers (the
   // bearing and elevation of every return is most of the cost); the
-  // nearest range of each cell is then taken in index order.
+  // nearest range of each cell is then taken in index order. Only the
+  // window of cells the kept returns span is stored (every other cell has
+  // no return): a cone around a ladder is a few hundredths of the sphere,
+  // whose 1440 x 721 cells would be 4 MB to clear for every check.
   SensorView(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3f& centre, double cone_rad,
              double cell_rad = 0.25 * M_PI / 180, double line_gap_rad = 4 * M_PI / 180, int threads = 1)
       : cell_(cell_rad),
         gap_cells_(static_cast<int>(std::ceil(line_gap_rad / cell_rad))),
         azimuths_(static_cast<int>(std::ceil(2 * M_PI / cell_rad))),
-        elevations_(static_cast<int>(std::ceil(M_PI / cell_rad)) + 1),
-        nearest_(static_cast<std::size_t>(azimuths_) * static_cast<std::size_t>(elevations_),
-                 std::numeric_limits<float>::infinity()) {
+        elevations_(static_cast<int>(std::ceil(M_PI / cell_rad)) + 1) {
     const bool everywhere = centre.norm() < 1e-6f || cone_rad >= M_PI;
     const Eigen::Vector3f axis = everywhere ? Eigen::Vector3f::UnitX() : centre.normalized();
     const float cos_cone = static_cast<float>(std::cos(std::min(cone_rad, M_PI)));
@@ -53,12 +54,15 @@ class SensorView {
         if (!(range > 1e-6f) || !std::isfinite(range)) continue;
         if (i % 8 == 0) rows[i / 8] = elevation_cell(p);  // a sample is enough for the field of view
         if (!everywhere && p.dot(axis) < cos_cone * range) continue;
-        cell_of[i] = static_cast<std::uint32_t>(index(azimuth_cell(p), elevation_cell(p)));
+        cell_of[i] = static_cast<std::uint32_t>(azimuth_cell(p) + elevation_cell(p) * azimuths_);
       }
     });
+    place_window(cell_of);
     for (std::size_t i = 0; i < points.size(); ++i) {
       if (cell_of[i] == none) continue;
-      float& cell = nearest_[cell_of[i]];
+      const int a = static_cast<int>(cell_of[i] % static_cast<std::uint32_t>(azimuths_));
+      const int e = static_cast<int>(cell_of[i] / static_cast<std::uint32_t>(azimuths_));
+      float& cell = nearest_[window_index(a, e)];
       cell = std::min(cell, points[i].norm());
     }
     rows.erase(std::remove(rows.begin(), rows.end(), -1), rows.end());
@@ -113,7 +117,42 @@ class SensorView {
     const double elevation = std::asin(std::clamp(static_cast<double>(p.z()) / p.norm(), -1.0, 1.0));
     return std::min(azimuths_ / 2, static_cast<int>(std::ceil(theta / (cell_ * std::max(0.05, std::cos(elevation))))));
   }
-  float at(int a, int e) const { return nearest_[index((a % azimuths_ + azimuths_) % azimuths_, e)]; }
+  // The nearest return in cell (a, e), a taken around the circle; infinity
+  // outside the window (no return there).
+  float at(int a, int e) const {
+    if (e < first_row_ || e >= first_row_ + height_) return std::numeric_limits<float>::infinity();
+    const int offset = ((a - first_column_) % azimuths_ + azimuths_) % azimuths_;
+    if (offset >= width_) return std::numeric_limits<float>::infinity();
+    return nearest_[static_cast<std::size_t>(e - first_row_) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(offset)];
+  }
+  std::size_t window_index(int a, int e) const {
+    const int offset = ((a - first_column_) % azimuths_ + azimuths_) % azimuths_;
+    return static_cast<std::size_t>(e - first_row_) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(offset);
+  }
+  // The rows the returns span, and the columns around the circle outside
+  // the widest run of columns with none.
+  void place_window(const std::vector<std::uint32_t>& cell_of) {
+    constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+    std::vector<char> used(static_cast<std::size_t>(azimuths_), 0);
+    int low = elevations_, high = -1;
+    for (std::uint32_t c : cell_of) {
+      if (c == none) continue;
+      used[c % static_cast<std::uint32_t>(azimuths_)] = 1;
+      const int e = static_cast<int>(c / static_cast<std::uint32_t>(azimuths_));
+      low = std::min(low, e), high = std::max(high, e);
+    }
+    if (high < 0) return;  // no return in the cone: an empty window
+    int gap_end = 0, gap = 0;  // the widest run of empty columns ends just before gap_end
+    for (int start = 0, run = 0; start < 2 * azimuths_; ++start) {
+      run = used[static_cast<std::size_t>(start % azimuths_)] ? 0 : run + 1;
+      if (run > gap && run <= azimuths_) gap = run, gap_end = (start + 1) % azimuths_;
+    }
+    first_column_ = gap_end;
+    width_ = azimuths_ - gap;
+    first_row_ = low;
+    height_ = high - low + 1;
+    nearest_.assign(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_), std::numeric_limits<float>::infinity());
+  }
   int azimuth_cell(const Eigen::Vector3f& p) const {
     const int a = static_cast<int>(std::floor((std::atan2(p.y(), p.x()) + M_PI) / cell_));
     return std::clamp(a, 0, azimuths_ - 1);
@@ -122,11 +161,11 @@ class SensorView {
     const int e = static_cast<int>(std::floor((std::atan2(p.z(), std::hypot(p.x(), p.y())) + M_PI / 2) / cell_));
     return std::clamp(e, 0, elevations_ - 1);
   }
-  std::size_t index(int a, int e) const { return static_cast<std::size_t>(e) * static_cast<std::size_t>(azimuths_) + static_cast<std::size_t>(a); }
 
   double cell_;
   int gap_cells_, azimuths_, elevations_;
   int lowest_ = 0, highest_ = 0;
+  int first_column_ = 0, width_ = 0, first_row_ = 0, height_ = 0;  // the window of cells stored
   std::vector<float> nearest_;
 };
 
