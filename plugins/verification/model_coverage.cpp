@@ -165,7 +165,7 @@ class ModelCoverage : public Node {
     double widest = inlier_;
     for (const auto& p : model.points)
       widest = std::max(widest, inlier_at((pose * p.cast<double>().homogeneous()).head<3>().cast<float>()));
-    const std::vector<Eigen::Vector3f> holes = hole_samples(model, widest);
+    const std::vector<Eigen::Vector3f> holes = hole_samples(context.input_value("model"), widest);
     const PointsWithin nearest(scene, widest, search_);
     // The rails' face toward the sensor: samples inside a rail would be hidden by its own front.
     const Eigen::Vector3d to_sensor = -(pose.topLeftCorner<3, 3>().transpose() * pose.topRightCorner<3, 1>());
@@ -329,22 +329,30 @@ class ModelCoverage : public Node {
   // Grid points on the model's plane y = 0, inside its x-z extent, farther
   // than two grid steps (and than the inlier distance, plus a centimetre)
   // from every model point.
-  std::vector<Eigen::Vector3f> hole_samples(const PointCloud& model, double widest) const {
+  std::vector<Eigen::Vector3f> hole_samples(const Value& model_value, double widest) {
+    // The grid and its distances to the model depend on the model alone:
+    // worked out once for the model a session reads once.
+    if (model_value != hole_model_) {
+      const PointCloud& model = model_value.get<PointCloud>();
+      hole_grid_points_.clear();
+      hole_grid_squared_.clear();
+      hole_model_ = model_value;
+      if (model.size() == 0) return {};
+      Eigen::Vector3f lo = model.points[0], hi = model.points[0];
+      for (const auto& p : model.points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+      const NearestDistances<pcl::PointXYZ> nearest(pcl_bridge::to_pcl(model));
+      const float step = static_cast<float>(hole_grid_);
+      for (float x = lo.x() + step; x < hi.x() - step; x += step)
+        for (float z = lo.z() + step; z < hi.z() - step; z += step) hole_grid_points_.emplace_back(x, 0.f, z);
+      hole_grid_squared_ = nearest.squared_at(hole_grid_points_);
+    }
+    const float clearance = std::max(2 * static_cast<float>(hole_grid_), static_cast<float>(widest + 0.01));
     std::vector<Eigen::Vector3f> samples;
-    if (model.size() == 0) return samples;
-    Eigen::Vector3f lo = model.points[0], hi = model.points[0];
-    for (const auto& p : model.points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-    const NearestDistances<pcl::PointXYZ> nearest(pcl_bridge::to_pcl(model));
-    const float step = static_cast<float>(hole_grid_);
-    const float clearance = std::max(2 * step, static_cast<float>(widest + 0.01));
-    std::vector<Eigen::Vector3f> grid;
-    for (float x = lo.x() + step; x < hi.x() - step; x += step)
-      for (float z = lo.z() + step; z < hi.z() - step; z += step) grid.emplace_back(x, 0.f, z);
-    const std::vector<float> squared = nearest.squared_at(grid);
-    for (std::size_t k = 0; k < grid.size(); ++k)
-      if (squared[k] > clearance * clearance) samples.push_back(grid[k]);
+    for (std::size_t k = 0; k < hole_grid_points_.size(); ++k)
+      if (hole_grid_squared_[k] > clearance * clearance) samples.push_back(hole_grid_points_[k]);
     return samples;
   }
+
 
   // On both rails, on the face at `y`, from 8 cm (clear of the floor's returns) to one rung pitch past each end.
   std::vector<Eigen::Vector3f> end_samples(const LadderDimensions& d, double y) const {
@@ -365,6 +373,10 @@ class ModelCoverage : public Node {
   std::size_t min_visible_ = 150, min_hole_samples_ = 60, min_end_samples_ = 5;
   bool shift_check_ = true;
   PointsWithin::Search search_ = PointsWithin::Search::grid;
+  // The last model's hole grid (hole_samples), kept while it is the same payload.
+  Value hole_model_;
+  std::vector<Eigen::Vector3f> hole_grid_points_;
+  std::vector<float> hole_grid_squared_;
 };
 
 }  // namespace
