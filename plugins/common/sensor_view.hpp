@@ -18,6 +18,7 @@
 #include <limits>
 #include <vector>
 
+#include "angle_cell.hpp"
 #include "parallel.hpp"
 
 namespace ladderflow {
@@ -153,12 +154,14 @@ class SensorView {
     height_ = high - low + 1;
     nearest_.assign(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_), std::numeric_limits<float>::infinity());
   }
+  // floor((atan2f + offset) / cell) as before, atan2f called only near a cell's edge (angle_cell.hpp).
   int azimuth_cell(const Eigen::Vector3f& p) const {
-    const int a = static_cast<int>(std::floor((std::atan2(p.y(), p.x()) + M_PI) / cell_));
+    const int a = angle_cell(approx_atan2(p.y(), p.x()), M_PI, cell_, [&] { return std::atan2(p.y(), p.x()); });
     return std::clamp(a, 0, azimuths_ - 1);
   }
   int elevation_cell(const Eigen::Vector3f& p) const {
-    const int e = static_cast<int>(std::floor((std::atan2(p.z(), std::hypot(p.x(), p.y())) + M_PI / 2) / cell_));
+    const int e = angle_cell(approx_atan2(p.z(), std::sqrt(p.x() * p.x() + p.y() * p.y())), M_PI / 2, cell_,
+                             [&] { return std::atan2(p.z(), std::hypot(p.x(), p.y())); });
     return std::clamp(e, 0, elevations_ - 1);
   }
 

@@ -124,3 +124,30 @@ TEST(SensorView, IsTheSameOnAnyNumberOfWorkers) {
   }
   EXPECT_GT(hidden, 50);
 }
+
+TEST(AngleCell, ThePolynomialDecidesOnlyCellsAtanfWouldGiveToo) {
+  const double cell = 0.25 * M_PI / 180;
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<float> any(-50.f, 50.f);
+  std::uniform_int_distribution<int> which_cell(-720, 720);
+  double worst = 0;
+  int differ = 0;
+  const auto check = [&](float y, float x) {
+    const float exact = std::atan2(y, x);
+    worst = std::max(worst, static_cast<double>(std::abs(approx_atan2(y, x) - exact)));
+    const int reference = static_cast<int>(std::floor((static_cast<double>(exact) + M_PI) / cell));
+    differ += angle_cell(approx_atan2(y, x), M_PI, cell, [&] { return std::atan2(y, x); }) != reference;
+  };
+  for (int k = 0; k < 2000000; ++k) check(any(rng), any(rng));
+  // Right at the cells' edges, a float step either side.
+  for (int k = 0; k < 200000; ++k) {
+    const double edge = which_cell(rng) * cell - M_PI;
+    const float r = 1.f + std::abs(any(rng));
+    const float x = r * static_cast<float>(std::cos(edge)), y = r * static_cast<float>(std::sin(edge));
+    check(y, x), check(std::nextafter(y, 1e9f), x), check(y, std::nextafter(x, -1e9f));
+  }
+  for (const auto& [y, x] : std::vector<std::pair<float, float>>{{0, 0}, {0, -1}, {-0.f, -1}, {1, 0}, {-1, 0}, {0, 1}})
+    check(y, x);
+  EXPECT_EQ(differ, 0);
+  EXPECT_LT(worst, kAngleCellMargin / 4) << "the polynomial's error must stay well inside the margin";
+}
