@@ -51,6 +51,16 @@ std::string ascii_pcd(const std::vector<std::array<float, 3>>& points) {
   return text;
 }
 
+// The validator's message for a graph, or "valid".
+std::string problems(const std::string& yaml) {
+  try {
+    graph_from_yaml(yaml);
+  } catch (const GraphError& e) {
+    return std::string(e.what());
+  }
+  return std::string("valid");
+}
+
 }  // namespace
 
 TEST(ExecutorAcrossRuns, UnchangedNodesGiveTheLastRunsOutputs) {
@@ -174,14 +184,6 @@ TEST(Session, AnInMemoryScanNeedsAGraphThatReadsTheScene) {
 }
 
 TEST(GraphTracking, TheChecksNameFileLineAndNode) {
-  auto problems = [](const std::string& yaml) {
-    try {
-      graph_from_yaml(yaml);
-    } catch (const GraphError& e) {
-      return std::string(e.what());
-    }
-    return std::string("valid");
-  };
   const std::string base = R"(passes: 2
 nodes:
   - id: acc
@@ -236,14 +238,6 @@ tracking:
 }
 
 TEST(GraphTracking, TheTrackingBlocksOwnShapeAndParametersAreChecked) {
-  auto problems = [](const std::string& yaml) {
-    try {
-      graph_from_yaml(yaml);
-    } catch (const GraphError& e) {
-      return std::string(e.what());
-    }
-    return std::string("valid");
-  };
   const std::string carried = R"(passes: 2
 params:
   leaf: {default: 0.1}
