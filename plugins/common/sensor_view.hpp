@@ -93,21 +93,24 @@ class SensorView {
     const int da = azimuth_span(p, theta);
     const int he = (de + 1) / 2, ha = (da + 1) / 2;
     bool sampled = false;
-    for (int e = std::max(0, e0 - de); e <= std::min(elevations_ - 1, e0 + de); ++e)
-      for (int a = a0 - da; a <= a0 + da; ++a) {
-        const float r = at(a, e);
-        if (!std::isfinite(r)) continue;
-        if (r < limit && std::abs(e - e0) <= he && std::abs(a - a0) <= ha) return Sight::Hidden;
+    for (int e = std::max(0, e0 - de); e <= std::min(elevations_ - 1, e0 + de); ++e) {
+      const bool inner_row = std::abs(e - e0) <= he;
+      bool hidden = false;
+      visit_row(e, a0 - da, a0 + da, [&](int a, float r) {
+        if (r < limit && inner_row && std::abs(a - a0) <= ha) return hidden = true;
         sampled = true;
-      }
+        return false;
+      });
+      if (hidden) return Sight::Hidden;
+    }
     if (sampled) return Sight::Expected;
     if (e0 < lowest_ || e0 > highest_) return Sight::Unsampled;
     // Between two lines of the scan: returns a little above and a little below.
     const auto any_in_rows = [&](int from, int to) {
-      for (int e = std::max(0, from); e <= std::min(elevations_ - 1, to); ++e)
-        for (int a = a0 - da; a <= a0 + da; ++a)
-          if (std::isfinite(at(a, e))) return true;
-      return false;
+      bool any = false;
+      for (int e = std::max(0, from); e <= std::min(elevations_ - 1, to) && !any; ++e)
+        visit_row(e, a0 - da, a0 + da, [&](int, float) { return any = true; });
+      return any;
     };
     if (any_in_rows(e0 + de + 1, e0 + gap_cells_) && any_in_rows(e0 - gap_cells_, e0 - de - 1)) return Sight::Unsampled;
     return Sight::Expected;
@@ -118,13 +121,18 @@ class SensorView {
     const double elevation = std::asin(std::clamp(static_cast<double>(p.z()) / p.norm(), -1.0, 1.0));
     return std::min(azimuths_ / 2, static_cast<int>(std::ceil(theta / (cell_ * std::max(0.05, std::cos(elevation))))));
   }
-  // The nearest return in cell (a, e), a taken around the circle; infinity
-  // outside the window (no return there).
-  float at(int a, int e) const {
-    if (e < first_row_ || e >= first_row_ + height_) return std::numeric_limits<float>::infinity();
-    const int offset = ((a - first_column_) % azimuths_ + azimuths_) % azimuths_;
-    if (offset >= width_) return std::numeric_limits<float>::infinity();
-    return nearest_[static_cast<std::size_t>(e - first_row_) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(offset)];
+  // visit(a, range) for the cells of row e from column `from` to `to`
+  // (taken around the circle) that hold a return, until visit returns
+  // true. Cells outside the window hold no return.
+  template <class Visit>
+  void visit_row(int e, int from, int to, Visit&& visit) const {
+    if (e < first_row_ || e >= first_row_ + height_ || to < from) return;
+    const float* row = nearest_.data() + static_cast<std::size_t>(e - first_row_) * static_cast<std::size_t>(width_);
+    int offset = ((from - first_column_) % azimuths_ + azimuths_) % azimuths_;
+    for (int a = from; a <= to; ++a) {
+      if (offset < width_ && std::isfinite(row[offset]) && visit(a, row[offset])) return;
+      if (++offset == azimuths_) offset = 0;
+    }
   }
   std::size_t window_index(int a, int e) const {
     const int offset = ((a - first_column_) % azimuths_ + azimuths_) % azimuths_;
