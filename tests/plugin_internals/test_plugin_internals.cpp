@@ -83,6 +83,36 @@ TEST(PlaneRansac, FindsTheLargestPlaneAmongClutterAndFollowsTheSeed) {
   EXPECT_FALSE(PlaneRansac({{0, 0, 0}, {1, 1, 1}}).fit(0.02f, 100, 1));
 }
 
+// Against the definition: the nearest range among the points whose cell
+// (floor of atan2 over the cell, bearing and elevation) is within one of q's.
+TEST(DepthBuffer, TheTableAndTheHashMapAnswerAsTheDefinition) {
+  const auto cell_of = [](const Eigen::Vector3f& p, double cell) {
+    return std::make_pair(static_cast<long>(std::floor(std::atan2(p.y(), p.x()) / cell)),
+                          static_cast<long>(std::floor(std::atan2(p.z(), std::hypot(p.x(), p.y())) / cell)));
+  };
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<float> unit(-1.f, 1.f);
+  // A ladder-sized patch 3 m ahead (a table), and one across the -pi/pi
+  // seam behind, spanning a wide elevation with fine cells (the hash map).
+  for (const auto& [ahead, cell] : std::vector<std::pair<bool, double>>{{true, 0.01}, {false, 2e-4}}) {
+    std::vector<Eigen::Vector3f> points;
+    for (int k = 0; k < 3000; ++k)
+      points.emplace_back(ahead ? 3.f + 0.05f * unit(rng) : -3.f + 0.05f * unit(rng), 0.3f * unit(rng), 1.5f * unit(rng));
+    const DepthBuffer buffer(points, cell);
+    for (int k = 0; k < 3000; ++k) {
+      const Eigen::Vector3f q = points[static_cast<std::size_t>(k)] * (1.f + 0.2f * unit(rng)) + 0.002f * Eigen::Vector3f(unit(rng), unit(rng), unit(rng));
+      const auto cq = cell_of(q, cell);
+      float expected = std::numeric_limits<float>::infinity();
+      for (const auto& p : points) {
+        const auto cp = cell_of(p, cell);
+        if (std::abs(cp.first - cq.first) <= 1 && std::abs(cp.second - cq.second) <= 1) expected = std::min(expected, p.norm());
+      }
+      ASSERT_EQ(buffer.nearest(q), expected) << "query " << k << (ahead ? " ahead" : " across the seam");
+      ASSERT_EQ(buffer.hidden(q, 0.01f), expected < q.norm() - 0.01f) << "query " << k;
+    }
+  }
+}
+
 TEST(DepthBuffer, APointIsHiddenOnlyBehindANearerOneInItsDirection) {
   const DepthBuffer buffer({{2.0f, 0.0f, 0.0f}}, 0.01);
   EXPECT_TRUE(buffer.hidden({3.0f, 0.0f, 0.0f}, 0.01f));    // straight behind
