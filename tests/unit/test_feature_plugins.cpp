@@ -49,6 +49,28 @@ KeypointSet keypoints_of(const PointCloud& cloud, std::int64_t seed, double c = 
 
 }  // namespace
 
+TEST(Normals, TheGridAndFlannGiveTheSameNormalsBitForBit) {
+  // A noisy corner with scattered points (some without neighbours: dropped).
+  PointCloud cloud = corner();
+  std::mt19937 random(9);
+  std::normal_distribution<float> noise(0.f, 0.004f);
+  for (auto& p : cloud.points) p += Eigen::Vector3f(noise(random), noise(random), noise(random));
+  std::uniform_real_distribution<float> anywhere(-3.f, 3.f);
+  for (int k = 0; k < 500; ++k) cloud.points.emplace_back(anywhere(random), anywhere(random), anywhere(random));
+  Params grid, flann;
+  grid.set("radius_m", 0.05);
+  flann.set("radius_m", 0.05);
+  flann.set("search", std::string("flann"));
+  const auto a = run("features.normals", grid, {{"in", Value::of(cloud)}}).at("out").get<PointCloud>();
+  const auto b = run("features.normals", flann, {{"in", Value::of(cloud)}}).at("out").get<PointCloud>();
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_LT(a.size(), cloud.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a.points[i], b.points[i]) << i;
+    ASSERT_EQ(a.normals[i], b.normals[i]) << i;
+  }
+}
+
 TEST(Normals, FitPlanesAndFaceTheViewpoint) {
   const PointCloud cloud = with_normals(corner());
   ASSERT_GT(cloud.size(), 4000u);
