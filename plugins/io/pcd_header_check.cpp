@@ -83,6 +83,10 @@ std::string compressed_body_problem(const char* body, std::size_t body_bytes, st
   return "";
 }
 
+// The most values an ASCII row is read with: a header of many counted
+// fields would otherwise have value_names take gigabytes.
+constexpr std::size_t kRowValues = 100000;
+
 // The header's fields, with where each lies in a point (binary), in the
 // field-after-field block (binary_compressed) and in an ASCII row.
 struct PcdLayout {
@@ -90,7 +94,8 @@ struct PcdLayout {
   std::vector<std::string> names;
   std::vector<char> types;
   std::vector<std::size_t> sizes, counts, in_point, in_row;
-  std::vector<std::string> value_names;  // an ASCII row's values, a field of COUNT n giving n
+  std::vector<std::string> value_names;  // an ASCII row's values, a field of COUNT n giving n (at most kRowValues)
+  std::size_t row_values = 0;            // how many values a point has by the header (not capped)
   std::size_t points = 0, point_bytes = 0, header_bytes = 0;
   int header_lines = 0;
   bool header_ended = false;  // the DATA line ends with its '\n' inside the text parsed
@@ -169,7 +174,8 @@ std::string parse_header(std::string_view text, std::size_t file_size, PcdLayout
     layout.in_point.push_back(layout.point_bytes);
     layout.in_row.push_back(layout.value_names.size());
     layout.point_bytes += size * count;
-    for (std::size_t k = 0; k < count && layout.value_names.size() < 100000; ++k) layout.value_names.push_back(layout.names[i]);
+    layout.row_values += count;
+    for (std::size_t k = 0; k < count && layout.value_names.size() < kRowValues; ++k) layout.value_names.push_back(layout.names[i]);
   }
   layout.points = std::stoul(fields["POINTS"][0]);
   layout.header_ended = at <= file.size();
@@ -287,6 +293,10 @@ PointCloud binary_points(const unsigned char* body, const PcdLayout& layout, con
 // place (`text` is the file's own buffer, NUL-terminated).
 std::string ascii_body(char* text, std::size_t size, const PcdLayout& layout, const Wanted* wanted, PointCloud* cloud) {
   const std::vector<std::string>& value_names = layout.value_names;
+  // Past the cap a field's place in a row (in_row) lies beyond value_names.
+  if (layout.row_values > value_names.size())
+    return "the header declares " + std::to_string(layout.row_values) + " values a point, more than the " +
+           std::to_string(kRowValues) + " an ASCII row may have";
   // A row's value index -> where it goes (0-5: x y z nx ny nz), or -1.
   std::vector<int> target(value_names.size(), -1);
   for (int t = 0; wanted && t < 6; ++t)
@@ -295,8 +305,11 @@ std::string ascii_body(char* text, std::size_t size, const PcdLayout& layout, co
   for (std::size_t k = 0; k < layout.names.size(); ++k)
     single_float[layout.in_row[k]] = layout.types[k] == 'F' && layout.sizes[k] == 4;
   if (cloud) {
-    cloud->points.reserve(layout.points);
-    if (wanted->normals()) cloud->normals.reserve(layout.points);
+    // Not what the header declares, which a few bytes can make 10^15: a
+    // row takes two bytes at least ("1\n"), so the body holds no more.
+    const std::size_t rows = std::min(layout.points, (size - layout.header_bytes) / 2 + 1);
+    cloud->points.reserve(rows);
+    if (wanted->normals()) cloud->normals.reserve(rows);
   }
   std::size_t at = layout.header_bytes, rows = 0;
   int line_number = layout.header_lines;

@@ -116,6 +116,10 @@ PlyHeader read_ply_header(const std::string& path) {
       if (element.name.empty() || count.empty() || *end != '\0')
         fail(path, at + "element '" + clip(element.name) + "' has no count (or one that is not a whole number: '" + clip(count) + "')");
       if (value < 0) fail(path, at + "element '" + clip(element.name) + "' declares a negative count (" + count + ")");
+      // The reader takes the vertex and face elements by name: a second of
+      // one name would be read into the first one's columns.
+      if (header.element(element.name))
+        fail(path, at + "element '" + clip(element.name) + "' is declared twice");
       element.count = value;
       header.elements.push_back(element);
     } else if (key == "property") {

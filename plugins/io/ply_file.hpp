@@ -46,7 +46,8 @@ std::size_t ply_type_size(PlyType type);
 // std::runtime_error beginning with `path` on anything PCL would crash on,
 // allocate for without the data to fill it, or silently misread: no `ply`
 // magic, an unknown format or type name, a count that is negative or not a
-// number, a body smaller than the elements the header declares.
+// number, an element or a property of an element declared twice, a body
+// smaller than the elements the header declares.
 PlyHeader read_ply_header(const std::string& path);
 
 // A mesh's faces: for each, the indices of its corners (not yet checked

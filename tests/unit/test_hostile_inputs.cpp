@@ -113,7 +113,15 @@ INSTANTIATE_TEST_SUITE_P(
                       Hostile{"empty.stl", "model"}, Hostile{"empty.obj", "model"}, Hostile{"random.stl", "model"},
                       Hostile{"random.obj", "model"}, Hostile{"truncated.stl", "model"}, Hostile{"zero_area.stl", "model"},
                       Hostile{"nan_faces.obj", "model"}, Hostile{"nan_faces.stl", "model"},
-                      Hostile{"coordinates_1e30.pcd", "model"}, Hostile{"alias_bomb_graph.yaml", "validate"},
+                      Hostile{"coordinates_1e30.pcd", "model"},
+                      // Out-of-bounds reads and writes and an unbounded allocation in
+                      // the rewritten readers, reproduced by fuzz_ply and fuzz_pcd under
+                      // AddressSanitizer (tests/unit/test_reader_regressions.cpp checks
+                      // their messages).
+                      Hostile{"two_vertex_elements.ply", "model"}, Hostile{"two_vertex_elements.ply", "scene"},
+                      Hostile{"ascii_row_of_100003_values.pcd", "scene"},
+                      Hostile{"ascii_declares_1e14_points.pcd", "scene"}, Hostile{"ascii_declares_1e14_points.pcd", "model"},
+                      Hostile{"alias_bomb_graph.yaml", "validate"},
                       Hostile{"deep_graph.yaml", "validate"}, Hostile{"alias_bomb_scene.yaml", "simulate"}),
     [](const ::testing::TestParamInfo<Hostile>& info) {
       std::string name = info.param.option + "_" + info.param.name;

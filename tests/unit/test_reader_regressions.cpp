@@ -197,3 +197,37 @@ TEST_F(ReaderRegression, PlyModelWithDoubleCoordinates) {
     EXPECT_TRUE((highest.array() > Eigen::Array3f(1.2f, 0.4f, 2.4f)).all()) << name << highest.transpose();
   }
 }
+
+// Hostile files (tests/hostile/) that made the rewritten readers read or
+// write out of bounds or allocate without bound (AddressSanitizer, through
+// the fuzz targets fuzz_ply and fuzz_pcd).
+
+// A second vertex element was read into the first one's columns (and past
+// the end of its property list): heap-buffer-overflow in read_ascii, and
+// columns of unequal length read past their end (read_ply_points).
+TEST_F(ReaderRegression, PlyWithASecondVertexElement) {
+  const std::string path = test::source_dir() + "/tests/hostile/two_vertex_elements.ply";
+  const std::string message = path + ": malformed ply file: line 7: element 'vertex' is declared twice";
+  EXPECT_EQ(error_of("io.read_model", path), message);
+  EXPECT_EQ(error_of("io.read_cloud", path), message);
+}
+
+// An ASCII row of more values than the reader keeps names for (100000):
+// the fields after the cap were placed past the end of the row's tables
+// (heap-buffer-overflow in ascii_body).
+TEST_F(ReaderRegression, AsciiPcdWithMoreThan100000ValuesAPoint) {
+  const std::string path = test::source_dir() + "/tests/hostile/ascii_row_of_100003_values.pcd";
+  EXPECT_EQ(error_of("io.read_cloud", path),
+            path + ": malformed pcd file: the header declares 100003 values a point, more than the 100000 an ASCII row may have");
+}
+
+// An ASCII body of one row whose header declares 10^14 points: the reader
+// reserved room for all of them first (1.2 petabytes: std::bad_alloc,
+// without the file's name).
+TEST_F(ReaderRegression, AsciiPcdDeclaringFarMorePointsThanItHolds) {
+  const std::string path = test::source_dir() + "/tests/hostile/ascii_declares_1e14_points.pcd";
+  const std::string message =
+      path + ": malformed pcd file: the file is truncated: it ends after 1 of the 99999999999999 points its header declares";
+  EXPECT_EQ(error_of("io.read_cloud", path), message);
+  EXPECT_EQ(error_of("io.read_model", path), message);
+}
