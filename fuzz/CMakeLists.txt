@@ -2,8 +2,10 @@
 # clouds and meshes. Built with clang only (LADDERFLOW_FUZZ=ON, see
 # docs/reliability.md); cmake/Sanitizers.cmake instruments the project's
 # code for coverage, these executables add libFuzzer's main.
-find_package(MPI COMPONENTS C REQUIRED)
-find_package(PCL 1.13 REQUIRED COMPONENTS common io kdtree search features)
+# The io plugin links no PCL io (so no VTK, no MPI) since its own readers:
+# only pcl_common and FLANN, for a bare-points model's normals
+# (plugins/io/mesh_file.cpp compiles PCL's NormalEstimation from templates).
+find_package(PCL 1.13 REQUIRED COMPONENTS common kdtree)
 
 set(_io ${PROJECT_SOURCE_DIR}/plugins/io)
 
@@ -26,11 +28,13 @@ add_dependencies(fuzz_graph ladderflow_testing)
 
 ladderflow_add_fuzzer(fuzz_scene SOURCES fuzz_scene.cpp LIBRARIES ladderflow_simulation)
 
-# The io plugin's readers compiled in once, so no plugin is loaded per input.
-add_library(ladderflow_fuzz_io STATIC ${_io}/cloud_file.cpp ${_io}/pcd_header_check.cpp ${_io}/ply_file.cpp ${_io}/mesh_file.cpp)
-target_include_directories(ladderflow_fuzz_io PUBLIC ${_io} ${PCL_INCLUDE_DIRS})
-target_compile_definitions(ladderflow_fuzz_io PUBLIC ${PCL_DEFINITIONS})
-target_link_libraries(ladderflow_fuzz_io PUBLIC ladderflow_framework ${PCL_LIBRARIES})
+# The io plugin's readers linked in, so no plugin is loaded per input: the
+# very objects libladderflow_io.so is made of (plugins/CMakeLists.txt,
+# ladderflow_io_files), so that no list of sources here can fall behind
+# the plugin's; they link what the plugin links for them.
+add_library(ladderflow_fuzz_io STATIC $<TARGET_OBJECTS:ladderflow_io_files>)
+target_include_directories(ladderflow_fuzz_io PUBLIC ${_io})
+target_link_libraries(ladderflow_fuzz_io PUBLIC ladderflow_framework Boost::boost ${PCL_COMMON_LIBRARIES} FLANN::FLANN)
 foreach(format pcd ply)
   ladderflow_add_fuzzer(fuzz_${format} EXTENSION .${format} SOURCES fuzz_cloud.cpp LIBRARIES ladderflow_fuzz_io)
 endforeach()

@@ -1,7 +1,14 @@
 #!/usr/bin/env python3
 """Seed corpora for the fuzz targets: small, valid files of every format
-the readers take (the bundled scan is far too big to mutate usefully),
-plus the project's own graphs and scenes.
+and encoding the readers take (the bundled scan is far too big to mutate
+usefully), the project's small test files of those formats (tests/hostile,
+data/models), plus the project's own graphs and scenes.
+
+Among them, because each reaches code no other seed does: binary_compressed
+PCD (LZF with literal runs only, and with back references of both lengths),
+binary big-endian PLY with double coordinates, PLY with faces (ascii, both
+binary orders), binary and ASCII STL (a binary one whose header begins with
+"solid").
 
 usage: make_seeds.py SOURCE_DIR OUT_DIR   (writes OUT_DIR/<target>/...)"""
 import glob
@@ -34,6 +41,46 @@ def lzf_literals(raw):
     return bytes(out)
 
 
+def lzf_pack(raw):
+    # Greedy LZF with back references (as plugins/io/lzf.hpp's lzf_pack):
+    # the latest earlier position with the same three bytes within 8192,
+    # extended up to 264 bytes; literal runs of at most 32 between.
+    out, latest, literal_start, ip = bytearray(), {}, 0, 0
+
+    def flush(end):
+        nonlocal literal_start
+        while literal_start < end:
+            n = min(32, end - literal_start)
+            out.append(n - 1)
+            out.extend(raw[literal_start:literal_start + n])
+            literal_start += n
+    while ip + 2 < len(raw):
+        key = raw[ip:ip + 3]
+        candidate = latest.get(key)
+        latest[key] = ip
+        if candidate is None or ip - candidate > 8192:
+            ip += 1
+            continue
+        most = min(len(raw) - ip, 264)
+        length = 3
+        while length < most and raw[candidate + length] == raw[ip + length]:
+            length += 1
+        flush(ip)
+        distance, code = ip - candidate - 1, length - 2
+        if code < 7:
+            out.append((code << 5) | (distance >> 8))
+        else:
+            out += bytes([(7 << 5) | (distance >> 8), code - 7])
+        out.append(distance & 0xff)
+        for k in range(1, length):
+            if ip + k + 2 < len(raw):
+                latest[raw[ip + k:ip + k + 3]] = ip + k
+        ip += length
+        literal_start = ip
+    flush(len(raw))
+    return bytes(out)
+
+
 def pcd_files():
     xyz = ["x", "y", "z"]
     rows = [p + n for p, n in zip(POINTS, NORMALS)]
@@ -49,13 +96,32 @@ def pcd_files():
     packed = lzf_literals(raw)
     yield "compressed.pcd", pcd_header(names, [4] * 6, "FFFFFF", 4, "binary_compressed") + struct.pack(
         "<II", len(packed), len(raw)) + packed
+    # A grid of 64 points, field after field: repeated exponent bytes and
+    # runs of equal values give short and long (length byte) back references.
+    grid = [(0.25 * (i % 8), 0.25 * (i // 8), 1.5) for i in range(64)]
+    raw = b"".join(struct.pack("<64f", *[p[k] for p in grid]) for k in range(3))
+    packed = lzf_pack(raw)
+    assert any(c >= 0xe0 for c in packed) and len(packed) < len(raw)
+    yield "compressed_grid.pcd", pcd_header(xyz, [4] * 3, "FFF", 64, "binary_compressed") + struct.pack(
+        "<II", len(packed), len(raw)) + packed
+    # Mixed types (double coordinates, an 8-bit and a counted field) in
+    # one compressed body.
+    fields, sizes, types = ["x", "y", "z", "label", "rgb"], [8, 8, 8, 1, 4], "FFFUF"
+    header = pcd_header(fields, sizes, types, 4, "binary_compressed").replace(b"COUNT 1 1 1 1 1", b"COUNT 1 1 1 1 2")
+    raw = b"".join(struct.pack("<4d", *[p[k] for p in POINTS]) for k in range(3)) + bytes([3, 3, 3, 3]) + struct.pack("<8f", *[0.5] * 8)
+    packed = lzf_pack(raw)
+    yield "compressed_mixed.pcd", header + struct.pack("<II", len(packed), len(raw)) + packed
+    # Organised (WIDTH x HEIGHT), integer coordinates, ascii with nan.
+    yield "organised.pcd", pcd_header(xyz, [2] * 3, "III", 4, "binary").replace(b"WIDTH 4\nHEIGHT 1", b"WIDTH 2\nHEIGHT 2") + b"".join(
+        struct.pack("<3h", int(p[0]), int(p[1]), int(p[2])) for p in POINTS)
+    yield "ascii_nan.pcd", pcd_header(xyz, [4] * 3, "FFF", 3, "ascii") + b"1 2 3\nnan nan nan\n4 5 inf\n"
 
 
-def ply_header(fmt, vertex_props, n, faces=0):
+def ply_header(fmt, vertex_props, n, faces=0, face_list="list uchar int vertex_indices"):
     text = f"ply\nformat {fmt} 1.0\ncomment seed\nelement vertex {n}\n"
     text += "".join(f"property {t} {name}\n" for t, name in vertex_props)
     if faces:
-        text += f"element face {faces}\nproperty list uchar int vertex_indices\n"
+        text += f"element face {faces}\nproperty {face_list}\n"
     return (text + "end_header\n").encode()
 
 
@@ -72,6 +138,24 @@ def ply_files():
     colour = floats + [("uchar", "red"), ("uchar", "green"), ("uchar", "blue")]
     yield "colour_mesh.ply", ply_header("binary_little_endian", colour, 4, len(FACES)) + b"".join(
         struct.pack("<3f3B", *v, 1, 2, 3) for v in VERTICES) + b"".join(struct.pack("<B3i", 3, *f) for f in FACES)
+    # Binary big endian, double coordinates, with faces (uint corners named
+    # vertex_index) and a face property after the list.
+    yield "big_double_mesh.ply", ply_header("binary_big_endian", doubles, 4, len(FACES),
+                                            "list uchar uint vertex_index\nproperty uchar flags") + b"".join(
+        struct.pack(">3d", *v) for v in VERTICES) + b"".join(struct.pack(">B3IB", 3, *f, 0) for f in FACES)
+    # Little endian, int16 coordinates and a list in the vertex element, a
+    # quad face (fanned into two triangles), an element before the vertices.
+    shorts = [("short", "x"), ("short", "y"), ("short", "z"), ("list uchar float", "extra")]
+    text = "ply\nformat binary_little_endian 1.0\nelement camera 1\nproperty list uchar double view\n"
+    text += "element vertex 4\n" + "".join(f"property {t} {n}\n" for t, n in shorts)
+    text += "element face 1\nproperty list int int vertex_indices\nend_header\n"
+    quad = [(0, 0, 0), (2, 0, 0), (2, 2, 0), (0, 2, 0)]
+    yield "int_quad.ply", text.encode() + struct.pack("<B2d", 2, 0.5, 1.5) + b"".join(
+        struct.pack("<3hBf", *v, 1, 0.25) for v in quad) + struct.pack("<5i", 4, 0, 1, 2, 3)
+    # ASCII with normals (nx ny nz), CRLF line ends.
+    text = ply_header("ascii", normals, 4).replace(b"\n", b"\r\n") + b"".join(
+        ("%r %r %r %r %r %r\r\n" % (p + n)).encode() for p, n in zip(POINTS, NORMALS))
+    yield "ascii_normals_crlf.ply", text
 
 
 def normal(face):
@@ -90,6 +174,19 @@ def stl_files():
     yield "ascii.stl", (text + "endsolid seed\n").encode()
     body = b"".join(struct.pack("<12fH", *normal(f), *[c for i in f for c in VERTICES[i]], 0) for f in FACES)
     yield "binary.stl", b"seed".ljust(80, b" ") + struct.pack("<I", len(FACES)) + body
+    # Binary, but its header begins with "solid" as many exporters write:
+    # the size tells it apart.
+    yield "binary_solid.stl", b"solid exported binary".ljust(80, b" ") + struct.pack("<I", len(FACES)) + body
+    # ASCII: upper-case keywords, tabs, CRLF, two solids.
+    text = ""
+    for name, faces in (("first", FACES[:2]), ("second", FACES[2:])):
+        text += "SOLID %s\r\n" % name
+        for f in faces:
+            text += "\tFACET NORMAL %g %g %g\r\n\t\tOUTER LOOP\r\n" % normal(f)
+            text += "".join("\t\t\tVERTEX %.6e %.6e %.6e\r\n" % VERTICES[i] for i in f)
+            text += "\t\tENDLOOP\r\n\tENDFACET\r\n"
+        text += "ENDSOLID %s\r\n" % name
+    yield "ascii_two_solids.stl", text.encode()
 
 
 def obj_files():
@@ -99,6 +196,9 @@ def obj_files():
     faces = "".join("f %d//%d %d//%d %d//%d\n" % (f[0] + 1, k + 1, f[1] + 1, k + 1, f[2] + 1, k + 1) for k, f in enumerate(FACES))
     yield "normals.obj", ("# seed\no tetra\n" + v + vn + "g faces\n" + faces).encode()
     yield "quad.obj", b"v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n"
+    # Texture and normal indices, negative (relative) indices, comments.
+    yield "relative.obj", (b"# relative\nmtllib none.mtl\nv 0 0 0\nv 1 0 0 1.0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\n"
+                           b"vn 0 0 1\nusemtl none\nf -3/1/1 -2/2/1 -1/3/1 # a face\ns off\nv 0 0 1\nf 1/1 2/2 -1/3\n")
 
 
 # Graphs built only from the testing plugin's types, which the graph
@@ -136,6 +236,13 @@ def main():
     for generator, target in ((pcd_files, "fuzz_pcd"), (ply_files, "fuzz_ply"), (stl_files, "fuzz_stl"), (obj_files, "fuzz_obj")):
         for name, data in generator():
             put(target, name, data)
+    # The project's own small files of these formats (the fuzzers' -max_len
+    # is 65536), hostile ones included.
+    for path in sorted(glob.glob(os.path.join(source, "tests/hostile/*")) + glob.glob(os.path.join(source, "data/models/*"))):
+        extension = os.path.splitext(path)[1].lower()
+        if extension in (".pcd", ".ply", ".stl", ".obj") and os.path.getsize(path) <= 65536:
+            with open(path, "rb") as f:
+                put("fuzz_" + extension[1:], os.path.basename(os.path.dirname(path)) + "_" + os.path.basename(path), f.read())
     for name, text in TESTING_GRAPHS.items():
         put("fuzz_graph", name, text.encode())
     for path in glob.glob(os.path.join(source, "tests/bad_graphs/*.yaml")) + glob.glob(os.path.join(source, "graphs/*.yaml")):

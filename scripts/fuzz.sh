@@ -2,7 +2,8 @@
 # Builds the libFuzzer targets (fuzz/, clang-14, in build-fuzz) and runs
 # each for SECONDS, one after the other at the lowest priority, then prints
 # per target: executions, coverage (cov/ft of libFuzzer's final stats) and
-# crashes. A crash is saved under build-fuzz/crashes/<target>/ and the
+# crashes of this run (inputs left in the folder by earlier runs are not
+# counted). A crash is saved under build-fuzz/crashes/<target>/ and the
 # target restarts on its grown corpus for the rest of its time.
 #
 #   scripts/fuzz.sh SECONDS [TARGET...]     (default: every target)
@@ -39,6 +40,9 @@ for target in "${targets[@]}"; do
   logs=$build/logs/$target
   mkdir -p "$corpus" "$crashes" "$logs"
   executions=0 runs=0 cov=? ft=?
+  # What this run finds is what is newer than this mark.
+  stamp=$logs/started
+  : >"$stamp"
   started=$(date +%s)
   while :; do
     left=$((seconds - ($(date +%s) - started)))
@@ -63,7 +67,7 @@ for target in "${targets[@]}"; do
     # itself) would loop for ever: stop there.
     grep -qE '^artifact_prefix|Test unit written to' "$log" || break
   done
-  found=$(find "$crashes" -type f \( -name 'crash-*' -o -name 'timeout-*' -o -name 'oom-*' -o -name 'leak-*' \) | wc -l)
+  found=$(find "$crashes" -type f -newer "$stamp" \( -name 'crash-*' -o -name 'timeout-*' -o -name 'oom-*' -o -name 'leak-*' \) | wc -l)
   line=$(printf '%-11s %6ss  executions %10s  cov %5s  ft %6s  crashes %s' "$target" "$(($(date +%s) - started))" "$executions" "$cov" "$ft" "$found")
   echo "$line"
   summary+=("$line")
