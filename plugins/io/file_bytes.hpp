@@ -3,8 +3,6 @@
 // iterator-driven reads cost several times the copy itself.
 // read() rather than mmap: a file truncated while mapped would kill the
 // process (SIGBUS), one truncated while read is only short.
-// Header-only: the fuzz targets build the readers from a fixed list of
-// sources.
 #pragma once
 
 #include <fcntl.h>

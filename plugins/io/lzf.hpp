@@ -3,8 +3,6 @@
 // references (length and distance in a control byte and one or two more).
 // PCL's lzfDecompress and lzf_unpack here read the same streams; what
 // lzf_pack writes, both read (a test checks it against PCL).
-// Header-only: the fuzz targets build the readers from a fixed list of
-// sources.
 #pragma once
 
 #include <cstddef>

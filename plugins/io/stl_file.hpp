@@ -4,8 +4,6 @@
 // and ASCII; the triangles come out as VTK gives them to PCL (same corners
 // in the same order, see tests/unit/test_io_pcl_models.cpp), unmerged: a model
 // is sampled by area, and shared corners do not change the area.
-// Header-only: the fuzz targets build the readers from a fixed list of
-// sources.
 #pragma once
 
 #include <Eigen/Core>
