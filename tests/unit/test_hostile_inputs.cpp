@@ -75,7 +75,9 @@ std::string path_of(const std::string& name) {
 TEST_P(HostileInput, FailsCleanlyOrFindsNoLadder) {
   const Hostile& c = GetParam();
   const std::string file = path_of(c.name);
-  const std::string out = ladderflow::test::temporary_dir("hostile_out_" + c.name);
+  // A folder per case, not per file: a file read as a scene and as a model
+  // is two cases, which ctest may run at once.
+  const std::string out = ladderflow::test::temporary_dir("hostile_out_" + c.option + "_" + c.name);
   std::string args = "run " + ladderflow::test::source_dir() + "/graphs/ladder.yaml --quiet --param " + c.option + "=" +
                      file + " --output " + out + "/result.json";
   if (c.option == "validate") args = "validate " + file;
