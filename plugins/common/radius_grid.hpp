@@ -21,6 +21,8 @@
 #include <utility>
 #include <vector>
 
+#include "parallel.hpp"
+
 namespace ladderflow {
 
 class RadiusGrid {
@@ -159,5 +161,21 @@ class RadiusGrid {
 };
 
 inline thread_local std::vector<std::pair<float, int>> RadiusGrid::scratch_;
+
+// visit(i, neighbours) for every point i of `points` with its neighbours
+// within `radius_m` (FLANN's list, in FLANN's order), on `threads`
+// workers: each call writes only point i's own result.
+template <class Visit>
+void visit_neighbourhoods(const std::vector<Eigen::Vector3f>& points, double radius_m, int threads, Visit&& visit) {
+  const RadiusGrid grid(points, radius_m);
+  parallel_ranges(points.size(), threads, [&](std::size_t begin, std::size_t end) {
+    std::vector<int> near;
+    std::vector<float> squared;
+    for (std::size_t i = begin; i < end; ++i) {
+      grid.within(points[i], radius_m, near, squared);
+      visit(i, near);
+    }
+  });
+}
 
 }  // namespace ladderflow

@@ -68,15 +68,7 @@ class Normals : public Node {
         if (n.allFinite() && n.squaredNorm() >= 0.5f) normal[i] = n.normalized();
       };
       if (grid_ && radius_ > 0) {
-        const RadiusGrid grid(cloud.points, radius_);
-        parallel_ranges(cloud.size(), worker_threads(context), [&](std::size_t begin, std::size_t end) {
-          std::vector<int> near;
-          std::vector<float> squared;
-          for (std::size_t i = begin; i < end; ++i) {
-            grid.within(cloud.points[i], radius_, near, squared);
-            fit(i, near);
-          }
-        });
+        visit_neighbourhoods(cloud.points, radius_, worker_threads(context), fit);
       } else {
         pcl::search::FlannSearch<pcl::PointXYZ> index;
         index.setInputCloud(pcl_cloud);

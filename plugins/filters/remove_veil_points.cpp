@@ -71,15 +71,8 @@ class RemoveVeilPoints : public Node {
     if (cloud.size() >= 3) {
       std::vector<char> veil(cloud.size(), 0);
       if (grid_) {
-        const RadiusGrid grid(cloud.points, radius_);
-        parallel_ranges(cloud.size(), worker_threads(context), [&](std::size_t begin, std::size_t end) {
-          std::vector<int> near;
-          std::vector<float> squared;
-          for (std::size_t i = begin; i < end; ++i) {
-            grid.within(cloud.points[i], radius_, near, squared);
-            veil[i] = is_veil(cloud, i, near);
-          }
-        });
+        visit_neighbourhoods(cloud.points, radius_, worker_threads(context),
+                             [&](std::size_t i, const std::vector<int>& near) { veil[i] = is_veil(cloud, i, near); });
       } else {
         const auto pcl_cloud = pcl_bridge::to_pcl(cloud);
         pcl::search::FlannSearch<pcl::PointXYZ> index;  // one batch: see common/nearest_distances.hpp
