@@ -14,34 +14,18 @@
 //
 // out: cloud (sensor frame). dropped: integer (NaN points removed).
 #include "cloud_file.hpp"
-#include "ladderflow/plugin.hpp"
+#include "file_nodes.hpp"
 
 namespace ladderflow {
 namespace {
 
-class ReadCloud : public Node {
- public:
-  static Contract contract() {
-    Contract c("io.read_cloud", "Reads a point cloud from a PCD or PLY file; NaN points are dropped and counted.");
-    c.output("out", PortType::Cloud, "the points, in the file's frame");
-    c.output("dropped", PortType::Integer, "points dropped for a NaN or infinite coordinate");
-    c.string("path", std::nullopt, "the PCD or PLY file");
-    return c;
-  }
-
-  void configure(const Params& params) override { path_ = params.string("path"); }
-
-  void process(ProcessContext& context) override {
-    std::size_t dropped = 0;
-    PointCloud cloud = read_cloud_file(path_, dropped);
-    if (dropped) context.note("dropped " + std::to_string(dropped) + " NaN points");
-    context.output("out", std::move(cloud));
-    context.output("dropped", static_cast<std::int64_t>(dropped));
-  }
-
- private:
-  std::string path_;
+struct Files {
+  static constexpr const char* type = "io.read_cloud";
+  static constexpr const char* doc = "Reads a point cloud from a PCD or PLY file; NaN points are dropped and counted.";
+  static PointCloud read(const std::string& path, std::size_t& dropped) { return read_cloud_file(path, dropped); }
 };
+
+using ReadCloud = ReadCloudNode<Files>;
 
 }  // namespace
 LADDERFLOW_REGISTER_NODE(ReadCloud)

@@ -5,42 +5,20 @@
 //     type: io.write_cloud
 //     params: {path: out/candidates.pcd, format: binary_compressed}
 #include "cloud_file.hpp"
-#include "ladderflow/plugin.hpp"
+#include "file_nodes.hpp"
 
 namespace ladderflow {
 namespace {
 
-class WriteCloud : public Node {
- public:
-  static Contract contract() {
-    Contract c("io.write_cloud", "Writes a cloud to a PCD or PLY file (by extension), atomically.");
-    c.runs_every_pass();
-    c.input("in", PortType::Cloud, "the cloud to write");
-    c.output("count", PortType::Integer, "points written");
-    c.string("path", std::nullopt, "the file to write (.pcd or .ply); {pass} is replaced by the pass number");
-    c.string("format", std::string("binary"), "PCD encoding: binary, binary_compressed or ascii");
-    return c;
+struct Files {
+  static constexpr const char* type = "io.write_cloud";
+  static constexpr const char* doc = "Writes a cloud to a PCD or PLY file (by extension), atomically.";
+  static void write(const std::string& path, const PointCloud& cloud, const std::string& format) {
+    write_cloud_file(path, cloud, format);
   }
-
-  void configure(const Params& params) override {
-    path_ = params.string("path");
-    format_ = params.string("format");
-    if (format_ != "binary" && format_ != "binary_compressed" && format_ != "ascii")
-      throw std::invalid_argument("format must be binary, binary_compressed or ascii, not '" + format_ + "'");
-  }
-
-  void process(ProcessContext& context) override {
-    const auto& cloud = context.input<PointCloud>("in");
-    std::string path = path_;
-    const auto at = path.find("{pass}");
-    if (at != std::string::npos) path.replace(at, 6, std::to_string(context.pass()));
-    write_cloud_file(path, cloud, format_);
-    context.output("count", static_cast<std::int64_t>(cloud.size()));
-  }
-
- private:
-  std::string path_, format_;
 };
+
+using WriteCloud = WriteCloudNode<Files>;
 
 }  // namespace
 LADDERFLOW_REGISTER_NODE(WriteCloud)

@@ -6,43 +6,21 @@
 //   - id: save
 //     type: io.write_cloud_pcl
 //     params: {path: out/candidates.pcd, format: binary_compressed}
-#include "ladderflow/plugin.hpp"
 #include "pcl_files.hpp"
+#include "../io/file_nodes.hpp"
 
 namespace ladderflow {
 namespace {
 
-class WriteCloudPcl : public Node {
- public:
-  static Contract contract() {
-    Contract c("io.write_cloud_pcl", "io.write_cloud through PCL's PCD and PLY writers, atomically.");
-    c.runs_every_pass();
-    c.input("in", PortType::Cloud, "the cloud to write");
-    c.output("count", PortType::Integer, "points written");
-    c.string("path", std::nullopt, "the file to write (.pcd or .ply); {pass} is replaced by the pass number");
-    c.string("format", std::string("binary"), "PCD encoding: binary, binary_compressed or ascii");
-    return c;
+struct Files {
+  static constexpr const char* type = "io.write_cloud_pcl";
+  static constexpr const char* doc = "io.write_cloud through PCL's PCD and PLY writers, atomically.";
+  static void write(const std::string& path, const PointCloud& cloud, const std::string& format) {
+    write_cloud_file_pcl(path, cloud, format);
   }
-
-  void configure(const Params& params) override {
-    path_ = params.string("path");
-    format_ = params.string("format");
-    if (format_ != "binary" && format_ != "binary_compressed" && format_ != "ascii")
-      throw std::invalid_argument("format must be binary, binary_compressed or ascii, not '" + format_ + "'");
-  }
-
-  void process(ProcessContext& context) override {
-    const auto& cloud = context.input<PointCloud>("in");
-    std::string path = path_;
-    const auto at = path.find("{pass}");
-    if (at != std::string::npos) path.replace(at, 6, std::to_string(context.pass()));
-    write_cloud_file_pcl(path, cloud, format_);
-    context.output("count", static_cast<std::int64_t>(cloud.size()));
-  }
-
- private:
-  std::string path_, format_;
 };
+
+using WriteCloudPcl = WriteCloudNode<Files>;
 
 }  // namespace
 LADDERFLOW_REGISTER_NODE(WriteCloudPcl)
