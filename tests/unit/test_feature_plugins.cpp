@@ -69,6 +69,14 @@ TEST(Normals, TheGridAndFlannGiveTheSameNormalsBitForBit) {
     ASSERT_EQ(a.points[i], b.points[i]) << i;
     ASSERT_EQ(a.normals[i], b.normals[i]) << i;
   }
+  Params wrong;
+  wrong.set("search", std::string("kdtree"));
+  try {
+    run("features.normals", wrong, {{"in", Value::of(cloud)}});
+    ADD_FAILURE() << "an unknown search must be refused";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("search must be grid or flann, not 'kdtree'"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Normals, FitPlanesAndFaceTheViewpoint) {
