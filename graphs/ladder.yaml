@@ -2,10 +2,11 @@
 #   First the scan is turned into a level frame (geometry.gravity_frame:
 #     gravity given, or estimated from the floor and walls), so no stage
 #     below assumes the sensor is level; the pose is turned back at the end.
-#   Pass 1 (rough): the paper's candidate extraction (planes, drums, patches
-#     and noise removed), then registration.ladder_axis: a pose from each
-#     upright cluster shaped like a ladder, a pair of rails or (edge on) one
-#     rail, standing on the floor.
+#   Pass 1 (rough): the paper's candidate extraction (a round room's wall,
+#     planes, drums, patches and noise removed), then registration.ladder_axis:
+#     a pose from each upright cluster shaped like a ladder, a pair of rails,
+#     (edge on) one rail or (close up) a short band of its face, standing on
+#     the floor.
 #   Pass 2 (fine): a feedback edge places a box at the rough pose; the
 #     visible side of the model is fitted to the points inside it by
 #     point-to-plane ICP, snapped to the floor, and verified: `found` is
@@ -41,6 +42,9 @@ nodes:
   - id: downsample               # 3 cm: enough for a rough pose, and every stage after it is cheaper
     type: filters.voxel_grid
     params: {leaf_m: 0.03}
+  - id: round_wall             # inside a tower or a tank: no plane takes a curved wall without the ladder in front of it
+    type: filters.remove_round_walls
+    params: {distance_m: 0.05, max_distance_m: 0.1, seed: "${seed}"}
   - id: planes
     type: filters.remove_planes
     params: {distance_m: 0.02, min_area_m2: 1.5, max_kept_planes: 3, max_fit_points: 4000, max_iterations: 150, cell_m: 0.03, noise_adaptive: true, ransac: own, seed: "${seed}"}
@@ -59,9 +63,9 @@ nodes:
   - id: planar_downsample        # the kept planes are dense; hypotheses need their shape, not every point
     type: filters.voxel_grid
     params: {leaf_m: 0.04}
-  - id: hypotheses               # whole ladders, rail pairs and lone rails (edge on); verification judges them
+  - id: hypotheses               # whole ladders, rail pairs, lone rails (edge on), short faces (close up); verification judges them
     type: registration.ladder_axis
-    params: {tolerance_m: 0.12, tolerance_per_m: 0.02, min_points: 20, max_lean_deg: 30, single_rails: true}
+    params: {tolerance_m: 0.12, tolerance_per_m: 0.02, min_points: 20, max_lean_deg: 30, single_rails: true, min_face_height_m: 0.35}
 
   # --- pass 2: fine, in a box at the rough pose ---
   - id: roi
@@ -83,9 +87,9 @@ nodes:
     type: geometry.select_pose
   - id: floor                    # the plane removal's floor; when tracking skips it, the level frame's
     type: geometry.select_scalar
-  - id: refine
+  - id: refine                   # a short view pins the lean poorly: under 5 deg it is taken as none (a fixed ladder)
     type: registration.icp_cloud
-    params: {distances_m: "${refine_distances_m}", iterations: 5, max_source_points: 1000}
+    params: {distances_m: "${refine_distances_m}", iterations: 5, max_source_points: 1000, upright_short_views_deg: 5}
   - id: describe                 # rungs, pitch, width, lean, foot, face normal: for the climbing planner
     type: geometry.ladder_description
   - id: verify
@@ -100,7 +104,8 @@ edges:
   - scan.out -> level.in
   - level.out -> search_volume.in
   - search_volume.out -> downsample.in
-  - downsample.out -> planes.in
+  - downsample.out -> round_wall.in
+  - round_wall.out -> planes.in
   - planes.out -> veil.in
   - planes.out -> nonplanar.in
   - veil.surface -> nonplanar.surface
@@ -153,7 +158,7 @@ edges:
 tracking:
   passes: 1
   params: {refine_distances_m: [0.25, 0.1, 0.04, 0.02]}   # the sensor moved since the last scan: a wider first step
-  skip: [search_volume, downsample, planes, veil, nonplanar, patches, noise, planar_downsample, hypotheses, rough_to_sensor]
+  skip: [search_volume, downsample, round_wall, planes, veil, nonplanar, patches, noise, planar_downsample, hypotheses, rough_to_sensor]
 
 outputs:
   pose: to_sensor.pose

@@ -62,6 +62,7 @@ ladderflow_add_plugin(filters SOURCES
   filters/remove_outliers.cpp
   filters/facing_viewpoint.cpp
   filters/remove_veil_points.cpp
+  filters/remove_round_walls.cpp
   LIBRARIES ${LADDERFLOW_PCL_LIBRARIES})
 
 ladderflow_add_plugin(features SOURCES

@@ -35,6 +35,7 @@ add_executable(ladderflow_tests
   unit/test_filter_plugins.cpp
   unit/test_feature_plugins.cpp
   unit/test_ladder_plugins.cpp
+  unit/test_close_views.cpp
   unit/test_speed_plugins.cpp
   simulation/test_simulation.cpp
   simulation/test_sensor_attitudes.cpp

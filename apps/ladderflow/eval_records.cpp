@@ -193,6 +193,24 @@ nlohmann::json score_run(const EvalScene& scene, const ScanOutcome& outcome, std
     }
     r["pass_errors"] = passes;
     success = found && eval::is_success(error);
+    // A result that says its origin along the rails is ambiguous (neither
+    // end of the rails in view) by a step: is it right but for whole steps?
+    // Success stays the conventions' test; this says what kind of miss it is.
+    const nlohmann::json origin = json.value("origin", nlohmann::json::object());
+    if (origin.is_object() && origin.contains("along_rails")) {
+      r["origin_along_rails"] = origin["along_rails"];
+      const double step = origin.value("step_m", 0.0);
+      if (found && !success && origin["along_rails"] == "ambiguous" && step > 0) {
+        const Eigen::Matrix4d estimate = matrix_from_json(json["T_sensor_model"]);
+        bool right_but_for_steps = false;
+        for (int k = -30; k <= 30 && !right_but_for_steps; ++k) {
+          Eigen::Matrix4d moved = estimate;
+          moved.topRightCorner<3, 1>() += k * step * estimate.block<3, 1>(0, 2);
+          right_but_for_steps = eval::is_success(eval::pose_error(moved, true_pose, symmetries));
+        }
+        r["right_but_for_origin_steps"] = right_but_for_steps;
+      }
+    }
   }
   r["success"] = success;
   return r;

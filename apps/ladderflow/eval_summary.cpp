@@ -64,6 +64,7 @@ void print_paper_table(const std::vector<nlohmann::json>& records, int repeats) 
 nlohmann::json summarize(const std::string& graph_path, const std::vector<nlohmann::json>& records,
                          const SummaryContext& context) {
   std::size_t ladder_runs = 0, ladder_ok = 0, empty_runs = 0, empty_ok = 0, failed = 0, wrong_found = 0;
+  std::size_t wrong_but_for_origin = 0;  // of wrong_found: right but for whole steps of an origin the result calls ambiguous
   std::size_t tracked = 0, confirmed = 0;
   std::vector<double> pos, rot, yaw, ex, ey, ez, times, times_no_io;
   std::map<std::string, std::vector<double>> node_times;
@@ -86,6 +87,7 @@ nlohmann::json summarize(const std::string& graph_path, const std::vector<nlohma
       ++ladder_runs;
       ladder_ok += success;
       wrong_found += found && !success;
+      wrong_but_for_origin += found && !success && run.value("right_but_for_origin_steps", false);
       if (found && run.contains("position_error_m")) {
         pos.push_back(number(run, "position_error_m"));
         rot.push_back(number(run, "rotation_error_deg"));
@@ -106,8 +108,12 @@ nlohmann::json summarize(const std::string& graph_path, const std::vector<nlohma
     std::printf("\n%s on %s: %zu runs (%zu with a ladder, %zu without)\n", graph_path.c_str(), context.scenes.c_str(),
                 records.size(), ladder_runs, empty_runs);
     if (failed) std::printf("FAILED runs (the graph or the truth file gave an error): %zu\n", failed);
-    std::printf("success rate (5 cm, 5 deg): %.1f%% (%zu/%zu); found but wrong: %zu\n", 100 * success_rate, ladder_ok,
+    std::printf("success rate (5 cm, 5 deg): %.1f%% (%zu/%zu); found but wrong: %zu", 100 * success_rate, ladder_ok,
                 ladder_runs, wrong_found);
+    if (wrong_but_for_origin)
+      std::printf(" (%zu of them right but for whole rung pitches along the rails, the origin the result calls ambiguous)",
+                  wrong_but_for_origin);
+    std::printf("\n");
     if (empty_runs) std::printf("no-ladder rejection rate:   %.1f%% (%zu/%zu)\n", 100 * rejection_rate, empty_ok, empty_runs);
     std::printf("over %zu found ladders: position error mean %.4f m, median %.4f m (|x| %.4f, |y| %.4f, |z| %.4f mean)\n",
                 pos.size(), mean(pos), median(pos), mean(ex), mean(ey), mean(ez));
@@ -130,6 +136,7 @@ nlohmann::json summarize(const std::string& graph_path, const std::vector<nlohma
   json["rejection_rate"] = rejection_rate;
   json["failed_runs"] = failed;
   json["wrong_found"] = wrong_found;
+  json["wrong_found_right_but_for_origin"] = wrong_but_for_origin;
   json["mean_position_error_m"] = mean(pos);
   json["median_position_error_m"] = median(pos);
   json["mean_rotation_error_deg"] = mean(rot);

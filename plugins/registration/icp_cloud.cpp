@@ -12,6 +12,9 @@
 #include <pcl/registration/icp.h>
 #include <pcl/search/kdtree.h>
 
+#include <algorithm>
+#include <cstdio>
+
 #include "../common/depth_buffer.hpp"
 #include "../common/pcl_conversions.hpp"
 #include "../common/pcl_quiet.hpp"
@@ -51,6 +54,14 @@ class IcpCloud : public Node {
               "keep the starting pose when more of the visible model lies within the last distance of the scene there "
               "than at the refined pose");
     c.boolean("snap_to_floor", true, "slide the result along its z axis so its origin is on the floor");
+    c.real("upright_short_views_deg", 0,
+           "when the model points the scene matches span less than short_view_m along the rails (a fixed ladder seen "
+           "close up, both ends out of view), the fit pins its lean poorly, and the origin far below swings with it: a "
+           "lean under this many degrees is then taken as none, the rails turned onto the cloud frame's z (up, in a "
+           "level frame) about the matched points; 0: off")
+        .range(0, 90)
+        .with_unit("deg");
+    c.real("short_view_m", 1.2, "see upright_short_views_deg").range(0, 100).with_unit("m");
     return c;
   }
 
@@ -63,6 +74,8 @@ class IcpCloud : public Node {
     keep_better_ = p.boolean("keep_better");
     min_facing_cosine_ = static_cast<float>(p.real("min_facing_cosine"));
     symmetric_ = p.boolean("symmetric");
+    upright_within_ = p.real("upright_short_views_deg") * M_PI / 180.0;
+    short_view_ = p.real("short_view_m");
   }
 
   void process(ProcessContext& context) override {
@@ -148,6 +161,7 @@ class IcpCloud : public Node {
         pose = initial;
       }
     }
+    if (upright_within_ > 0 && target->size() >= 10) upright_short_view(pose, source_at(pose), *target_index, context);
     if (snap_ && context.has_input("floor_z")) {
       const double floor_z = context.input<double>("floor_z");
       const Eigen::Vector3d up = pose.block<3, 1>(0, 2);
@@ -164,12 +178,40 @@ class IcpCloud : public Node {
   }
 
  private:
+  // See upright_short_views_deg.
+  void upright_short_view(Eigen::Matrix4d& pose, const pcl::PointCloud<pcl::PointNormal>::Ptr& source,
+                          const NearestDistances<pcl::PointNormal>& target_index, ProcessContext& context) const {
+    const std::vector<float> squared = target_index.squared(*source);
+    const double reach = distances_.back();
+    const Eigen::Vector3d rails = pose.block<3, 1>(0, 2);
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    double low = std::numeric_limits<double>::infinity(), high = -low;
+    std::size_t matched = 0;
+    for (std::size_t i = 0; i < source->size(); ++i) {
+      if (squared[i] > reach * reach) continue;
+      const Eigen::Vector3d p((*source)[i].x, (*source)[i].y, (*source)[i].z);
+      centre += p, ++matched;
+      low = std::min(low, p.dot(rails)), high = std::max(high, p.dot(rails));
+    }
+    const double lean = std::acos(std::clamp(rails.z(), -1.0, 1.0));
+    if (matched < 10 || high - low >= short_view_ || lean >= upright_within_ || lean == 0) return;
+    centre /= static_cast<double>(matched);
+    const Eigen::Matrix3d turn = Eigen::Quaterniond::FromTwoVectors(rails, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    pose.topLeftCorner<3, 3>() = turn * pose.topLeftCorner<3, 3>();
+    pose.block<3, 1>(0, 3) = centre + turn * (pose.block<3, 1>(0, 3) - centre);
+    char line[160];
+    std::snprintf(line, sizeof(line), "matched points span %.2f m along the rails: a lean of %.1f deg taken as none", high - low,
+                  lean * 180 / M_PI);
+    context.note(line);
+  }
+
   std::vector<double> distances_;
   int iterations_ = 15;
   bool snap_ = true;
   std::size_t max_source_points_ = 0;
   bool keep_better_ = true, symmetric_ = false;
   float min_facing_cosine_ = 0.05f;
+  double upright_within_ = 0, short_view_ = 1.2;
 };
 
 }  // namespace

@@ -15,7 +15,13 @@
 //     than its near rail; x is taken along the line of sight, the other rail
 //     hidden behind it, and a lean, when there is one, says which way the
 //     face looks. A thin upright post looks the same, so this is for scenes
-//     where verification can tell them apart, and off by default.
+//     where verification can tell them apart, and off by default;
+//   - a short face (`min_face_height_m`): a fixed ladder seen from under a
+//     metre shows only the band of it the field of view leaves, too short
+//     for the above and often wider than tall. A flat, upright cluster as
+//     wide as the model, seen face on, is taken as its face, the rails the
+//     direction in it nearest to up; its score is weighed down by
+//     `short_face_weight`, so a whole ladder in view wins. Off by default.
 // The origin is put where the rail axis meets the floor, which settles the
 // one-rung-pitch sliding ambiguity key-point matching leaves open; a cluster
 // whose foot is hidden behind clutter still stands on the floor, but one
@@ -80,6 +86,7 @@ struct Upright {
   Eigen::Vector3d up, across;
   double bottom = 0, top = 0;      // along `up`, from the centroid (robust quantiles)
   double left = 0, right = 0;      // along `across`
+  bool short_face = false;         // a short view of a face (face_cluster): weaker evidence than a whole ladder
   double height() const { return top - bottom; }
   double width() const { return right - left; }
 };
@@ -90,17 +97,11 @@ double quantile(std::vector<double>& v, double f) {
   return v[k];
 }
 
-std::optional<Upright> upright_cluster(const PointCloud& cloud, std::vector<int> indices, double max_lean) {
-  Upright u;
-  u.cloud = &cloud;
-  u.shape = point_shape(cloud.points, indices);
-  u.up = u.shape.axes.col(0);
-  if (u.up.z() < 0) u.up = -u.up;
-  if (std::acos(std::clamp(u.up.z(), -1.0, 1.0)) > max_lean) return std::nullopt;
-  u.across = (u.shape.axes.col(1) - u.shape.axes.col(1).dot(u.up) * u.up).normalized();
+// Where the cluster's points reach along `u.up` and `u.across`.
+Upright measured(Upright u, std::vector<int> indices) {
   std::vector<double> along, across;
   for (int i : indices) {
-    const Eigen::Vector3d d = cloud.points[i].cast<double>() - u.shape.centroid;
+    const Eigen::Vector3d d = u.cloud->points[i].cast<double>() - u.shape.centroid;
     along.push_back(d.dot(u.up));
     across.push_back(d.dot(u.across));
   }
@@ -110,6 +111,39 @@ std::optional<Upright> upright_cluster(const PointCloud& cloud, std::vector<int>
   u.right = quantile(across, 0.99);
   u.indices = std::move(indices);
   return u;
+}
+
+std::optional<Upright> upright_cluster(const PointCloud& cloud, std::vector<int> indices, double max_lean) {
+  Upright u;
+  u.cloud = &cloud;
+  u.shape = point_shape(cloud.points, indices);
+  u.up = u.shape.axes.col(0);
+  if (u.up.z() < 0) u.up = -u.up;
+  if (std::acos(std::clamp(u.up.z(), -1.0, 1.0)) > max_lean) return std::nullopt;
+  u.across = (u.shape.axes.col(1) - u.shape.axes.col(1).dot(u.up) * u.up).normalized();
+  return measured(std::move(u), std::move(indices));
+}
+
+// A ladder's face seen close up, its foot and top outside the sensor's
+// field of view, can be wider than tall: its long axis is then no guide to
+// the rails. A ladder leans back but does not roll, so its rails are the
+// direction in its face nearest to up. Only flat clusters with an upright
+// face have one.
+std::optional<Upright> face_cluster(const PointCloud& cloud, const std::vector<int>& indices, double max_lean,
+                                    double max_thickness) {
+  Upright u;
+  u.cloud = &cloud;
+  u.shape = point_shape(cloud.points, indices);
+  const Eigen::Vector3d normal = u.shape.axes.col(2);
+  if (std::abs(normal.z()) > std::sin(max_lean)) return std::nullopt;
+  if (robust_thickness(cloud.points, indices, u.shape) > max_thickness) return std::nullopt;
+  // Seen within 60 deg of face on (the sensor is at the origin): a flat
+  // thing seen edge on shows no rungs or gaps to tell a ladder by.
+  if (std::abs(normal.dot(u.shape.centroid.normalized())) < 0.5) return std::nullopt;
+  u.up = (Eigen::Vector3d::UnitZ() - normal.z() * normal).normalized();
+  u.across = normal.cross(u.up).normalized();
+  u.short_face = true;
+  return measured(std::move(u), indices);
 }
 
 Eigen::Matrix4d frame(const Eigen::Vector3d& x, const Eigen::Vector3d& up, const Eigen::Vector3d& origin) {
@@ -148,6 +182,11 @@ class LadderAxis : public Node {
     c.real("max_overreach_m", 0.6, "standing on the floor, a cluster may reach at most this far above the model's top").range(0, 100).with_unit("m");
     c.real("max_rail_angle_deg", 10, "largest angle between the two rails of a pair").range(0, 90).with_unit("deg");
     c.boolean("single_rails", false, "also make a hypothesis from each lone rail-thin upright cluster (ladders seen edge on)");
+    c.real("min_face_height_m", 0, "a flat, upright cluster too short for the above but at least this tall is still taken as a ladder's "
+           "face, its rails the direction in it nearest to up (a fixed ladder seen from under 1 m, where the field of view "
+           "cuts it short); 0: off").range(0, 100).with_unit("m");
+    c.real("short_face_weight", 0.3, "a short face's shape score is weighed by this: its ends unseen, it is weaker evidence than a "
+           "whole ladder").range(0, 1);
     return c;
   }
 
@@ -161,6 +200,8 @@ class LadderAxis : public Node {
     max_overreach_ = p.real("max_overreach_m");
     max_rail_angle_ = p.real("max_rail_angle_deg") * M_PI / 180.0;
     single_rails_ = p.boolean("single_rails");
+    min_face_height_ = p.real("min_face_height_m");
+    short_face_weight_ = p.real("short_face_weight");
   }
 
   void process(ProcessContext& context) override {
@@ -173,13 +214,25 @@ class LadderAxis : public Node {
 
     // A ladder seen close up shows only part of its height.
     const double min_height = std::min(min_height_fraction_ * size.height, min_height_m_);
+    const double max_face_thickness = 2 * size.depth + 0.05;
+    // An upright cluster tall enough, or else a short view of a ladder's
+    // face. Faces are kept apart until the splitting below is done, so they
+    // change neither what is split nor its seeds.
+    std::vector<Upright> faces;
+    const auto keep_upright = [&](const PointCloud& source, std::vector<int> indices, std::vector<Upright>& into) {
+      if (auto u = upright_cluster(source, indices, max_lean_); u && u->height() >= min_height)
+        return into.push_back(std::move(*u));
+      if (min_face_height_ <= 0) return;
+      if (auto f = face_cluster(source, indices, max_lean_, max_face_thickness);
+          f && f->height() >= min_face_height_ && f->height() < min_height && f->width() > 0.5 * size.width)
+        faces.push_back(std::move(*f));
+    };
     std::vector<Upright> uprights;
     std::vector<std::unique_ptr<PointCloud>> split_sources;  // outlive the uprights that point into them
     for (const PointCloud* source : {&cloud, planar}) {
       if (!source) continue;
       for (auto& c : euclidean_clusters(*source, tolerance_.m, min_points_, tolerance_.per_m, Clustering::grid, threads))
-        if (auto u = upright_cluster(*source, std::move(c), max_lean_); u && u->height() >= min_height)
-          uprights.push_back(std::move(*u));
+        keep_upright(*source, std::move(c), uprights);
     }
 
     // A ladder bolted to a wall keeps its brackets (and the wall's stray
@@ -199,7 +252,7 @@ class LadderAxis : public Node {
     for (std::size_t i = 0; i < to_split.size(); ++i) {
       const Upright& u = *to_split[i];
       const bool too_wide = u.width() > (1 + width_tolerance_) * size.width;
-      if (!(too_wide || robust_thickness(u.cloud->points, u.indices, u.shape) > 2 * size.depth + 0.05)) continue;
+      if (!(too_wide || robust_thickness(u.cloud->points, u.indices, u.shape) > max_face_thickness)) continue;
       if (u.indices.size() < static_cast<std::size_t>(2 * min_points_)) continue;
       std::vector<Eigen::Vector3f> points;
       for (int k : u.indices) points.push_back(u.cloud->points[k]);
@@ -215,11 +268,11 @@ class LadderAxis : public Node {
         if (std::abs((*plane)[2]) > std::sin(max_lean_)) continue;  // a ladder's face is upright
         split_sources.push_back(std::make_unique<PointCloud>(std::move(inliers)));
         for (auto& c : euclidean_clusters(*split_sources.back(), tolerance_.m, min_points_, tolerance_.per_m, Clustering::grid, threads))
-          if (auto v = upright_cluster(*split_sources.back(), std::move(c), max_lean_); v && v->height() >= min_height)
-            split.push_back(std::move(*v));
+          keep_upright(*split_sources.back(), std::move(c), split);
       }
     }
     for (auto& v : split) uprights.push_back(std::move(v));
+    for (auto& f : faces) uprights.push_back(std::move(f));
 
     // Every candidate point, for confirming a posed model.
     PointCloud evidence = cloud;
@@ -280,7 +333,10 @@ class LadderAxis : public Node {
           u.shape.centroid + 0.5 * (u.left + u.right) * u.across - 0.5 * size.depth * y;
       const double shape_score = std::exp(-std::abs(u.width() - size.width) / (0.1 * size.width)) * height_score(u.height()) *
                                  std::min(1.0, 0.05 / std::max(1e-3, robust_thickness(u.cloud->points, u.indices, u.shape)));
-      consider("whole ladder", u.across, u.up, axis_point, u.bottom, u.top, shape_score);
+      if (u.short_face)
+        consider("short face", u.across, u.up, axis_point, u.bottom, u.top, short_face_weight_ * shape_score);
+      else
+        consider("whole ladder", u.across, u.up, axis_point, u.bottom, u.top, shape_score);
     }
 
     // Two rails: parallel, upright, side by side at the model's spacing.
@@ -346,6 +402,8 @@ class LadderAxis : public Node {
   double max_overreach_ = 0.6, max_rail_angle_ = 0.17;
   int min_points_ = 40;
   bool single_rails_ = false;
+  double min_face_height_ = 0;
+  double short_face_weight_ = 0.3;
 };
 
 }  // namespace

@@ -1,10 +1,11 @@
 // graphs/ladder.yaml on the scans a real robot makes: a tilted sensor (no
 // gravity given), a 360 deg lidar with the ladder behind it, a sensor
 // mounted upside down with gravity given, a ladder half behind a drum, and
-// a tall fixed ladder inside a round tower seen close up. Poses are checked
+// tall fixed ladders seen close up, inside a round tower and on a flat wall. Poses are checked
 // against the simulator's truth; a wrong pose must never be reported found.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -108,8 +109,7 @@ TEST(LadderAttitude, LadderHalfBehindADrum) {
 }
 
 // A 6 m fixed ladder on the curved wall of a tower, 0.8 m away: the lidar
-// sees its lower 2.2 m. (With a 45 deg field of view and no floor in view,
-// the tower's wall and the ladder stay one cluster: docs/results.md.)
+// sees its lower 2.2 m.
 TEST(LadderAttitude, FixedLadderOnACurvedWallSeenInPart) {
   const Outcome o = run_on_scene(
       "name: tower\nseed: 5\nsensor: {type: spinning_lidar, rings: 64, vertical_fov_deg: 90, columns: 2048, height_m: 1.0, pitch_deg: 8}\n"
@@ -117,6 +117,44 @@ TEST(LadderAttitude, FixedLadderOnACurvedWallSeenInPart) {
       "ladders:\n  - {position_m: [1.0, 0.2], mounting: fixed, wall: round, standoff_m: 0.17, model: {height_m: 6.0}}\n",
       "tower");
   expect_right_pose(o, "tower");
+}
+
+// The same tower, the lidar's field of view 45 deg and the ladder 0.7 m
+// away: 1.3 m of it is in view, neither end of the rails and no floor.
+// The round wall is taken away and the ladder found, its rails and rungs
+// where they are; the origin along the rails is said to be ambiguous by the
+// rung pitch, and it is off by whole pitches only.
+TEST(LadderAttitude, FixedLadderCloseUpInATowerWithNoFloorInView) {
+  const Outcome o = run_on_scene(
+      "name: tower45\nseed: 6\nsensor: {type: spinning_lidar, rings: 128, vertical_fov_deg: 45, columns: 2048, height_m: 1.2}\n"
+      "room: {shape: round, radius_m: 1.8, height_m: 8}\nobjects: []\n"
+      "ladders:\n  - {position_m: [0.9, 0.2], mounting: fixed, wall: round, standoff_m: 0.17, model: {height_m: 6.0}}\n",
+      "tower45");
+  ASSERT_TRUE(o.found) << o.reason;
+  EXPECT_LT(o.error.rotation_deg, 5.0) << o.reason;
+  EXPECT_EQ(o.origin["along_rails"], "ambiguous") << o.origin.dump();
+  EXPECT_EQ(o.origin["origin_from"], "fit") << o.origin.dump();
+  const double step = o.origin["step_m"].get<double>();
+  EXPECT_NEAR(step, 0.3, 0.01);
+  // The fixed ladder is upright: the error along the rails is the sensor's z part.
+  const double along = o.error.position_xyz_m.z();
+  EXPECT_NEAR(along, step * std::round(along / step), 0.03) << along;
+  EXPECT_LT(std::hypot(o.error.position_xyz_m.x(), o.error.position_xyz_m.y()), 0.03);
+}
+
+// 0.7 m from a fixed ladder on a flat wall, a 45 deg field of view shows
+// 0.7 m of it; the floor is in view farther off: the ladder stands on it.
+TEST(LadderAttitude, FixedLadderCloseUpOnAFlatWallStandsOnTheFloor) {
+  const Outcome o = run_on_scene(
+      "name: flat45\nseed: 7\nsensor: {type: spinning_lidar, rings: 64, vertical_fov_deg: 45, columns: 2048, height_m: 1.2, yaw_deg: 90}\n"
+      "room: {x_m: [-3, 3.5], y_m: [-2.5, 4.5], wall_height_m: 5.0}\n"
+      "objects:\n  - {type: drum, center_m: [1.5, 3.0], radius_m: 0.25, height_m: 0.9}\n"
+      "ladders:\n  - {position_m: [-0.1, 0.7], mounting: fixed, wall: flat, standoff_m: 0.18, yaw_deg: -150, wall_width_m: 2.0, "
+      "model: {height_m: 4.5}}\n",
+      "flat45");
+  expect_right_pose(o, "flat wall, 45 deg");
+  EXPECT_EQ(o.origin["along_rails"], "ambiguous") << o.origin.dump();
+  EXPECT_EQ(o.origin["origin_from"], "floor") << o.origin.dump();
 }
 
 // A gravity in the graph file itself: a list default travels as the text

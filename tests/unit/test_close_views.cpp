@@ -1,0 +1,202 @@
+// A fixed ladder seen from under a metre: the round wall of the tower it is
+// bolted to (filters.remove_round_walls) and the short view of its face
+// that the field of view leaves (registration.ladder_axis,
+// min_face_height_m), on synthetic clouds whose answers are known.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "../support/test_support.hpp"
+#include "ladderflow/single_node.hpp"
+
+using namespace ladderflow;
+
+namespace {
+
+std::map<std::string, Value> run(const std::string& type, const Params& params, std::map<std::string, Value> inputs) {
+  return run_single_node(test::registry(), type, params, std::move(inputs));
+}
+
+// The inside of a vertical cylinder wall, radius `r` around (cx, cy), from
+// the floor at z = -1.2 to 3 m above it, every 3 cm, with 1 cm of noise.
+void add_round_wall(PointCloud& cloud, double cx, double cy, double r, std::mt19937& rng) {
+  std::normal_distribution<double> noise(0.0, 0.01);
+  for (double a = 0; a < 2 * M_PI; a += 0.03 / r)
+    for (double z = -1.2; z < 1.8; z += 0.03) {
+      const double rr = r + noise(rng);
+      cloud.points.emplace_back(cx + rr * std::cos(a), cy + rr * std::sin(a), z);
+    }
+}
+
+// A ladder's front (rails 0.5 m apart, a rung every 0.3 m) in the plane
+// x = `x`, facing the sensor at the origin, from z0 to z1, every 1 cm.
+std::size_t add_ladder_front(PointCloud& cloud, double x, double z0, double z1) {
+  const std::size_t before = cloud.size();
+  for (double z = z0; z < z1; z += 0.01)
+    for (double side : {-0.2375, 0.2375})
+      for (double dy = -0.0125; dy <= 0.0125; dy += 0.01) cloud.points.emplace_back(x, side + dy, z);
+  for (double z = -0.9; z < z1; z += 0.3)
+    if (z > z0)
+      for (double y = -0.225; y <= 0.225; y += 0.01) cloud.points.emplace_back(x, y, z);
+  return cloud.size() - before;
+}
+
+// Four flat walls of a 6 x 5 m box room, as tall as the round one.
+void add_box_room(PointCloud& cloud) {
+  for (double z = -1.2; z < 1.8; z += 0.03) {
+    for (double x = -2.5; x <= 3.5; x += 0.03) cloud.points.emplace_back(x, -2.0, z), cloud.points.emplace_back(x, 3.0, z);
+    for (double y = -2.0; y <= 3.0; y += 0.03) cloud.points.emplace_back(-2.5, y, z), cloud.points.emplace_back(3.5, y, z);
+  }
+}
+
+std::size_t count_near_x(const PointCloud& cloud, double x) {
+  std::size_t n = 0;
+  for (const auto& p : cloud.points) n += std::abs(p.x() - x) < 0.005;
+  return n;
+}
+
+Model ladder_model() {
+  Params params;
+  params.set("path", test::source_dir() + "/data/models/ladder.stl");
+  params.set("points", 6000);
+  return run("io.read_model", params, {}).at("model").get<Model>();
+}
+
+}  // namespace
+
+TEST(RemoveRoundWalls, TakesTheTowerWallAndLeavesTheLadderInFrontOfIt) {
+  std::mt19937 rng(5);
+  PointCloud cloud;
+  add_round_wall(cloud, 0.6, 0.0, 2.0, rng);               // the sensor 0.6 m off the tower's axis
+  const std::size_t ladder = add_ladder_front(cloud, 2.4, -1.1, 1.7);  // 0.2 m in front of the wall at x = 2.6
+  const auto out = run("filters.remove_round_walls", Params(), {{"in", Value::of(cloud)}});
+  EXPECT_NEAR(out.at("radius_m").get<double>(), 2.0, 0.02);
+  const auto& kept = out.at("out").get<PointCloud>();
+  EXPECT_EQ(count_near_x(kept, 2.4), ladder);               // every ladder point stays
+  EXPECT_LT(kept.size(), ladder + 0.02 * (cloud.size() - ladder));  // and all but the wall's stray points go
+}
+
+TEST(RemoveRoundWalls, LeavesABoxRoomAndATankSeenFromOutsideAlone) {
+  PointCloud box;
+  add_box_room(box);
+  const auto in_box = run("filters.remove_round_walls", Params(), {{"in", Value::of(box)}});
+  EXPECT_TRUE(std::isnan(in_box.at("radius_m").get<double>()));
+  EXPECT_EQ(in_box.at("out").get<PointCloud>().size(), box.size());
+
+  std::mt19937 rng(6);
+  PointCloud tank;
+  add_round_wall(tank, 5.0, 0.0, 1.5, rng);  // the sensor 3.5 m outside it
+  const auto outside = run("filters.remove_round_walls", Params(), {{"in", Value::of(tank)}});
+  EXPECT_TRUE(std::isnan(outside.at("radius_m").get<double>()));
+  EXPECT_EQ(outside.at("out").get<PointCloud>().size(), tank.size());
+}
+
+TEST(RemoveRoundWalls, ARadiusRangeTheWrongWayRoundIsAnError) {
+  Params params;
+  params.set("min_radius_m", 5.0);
+  params.set("max_radius_m", 2.0);
+  try {
+    run("filters.remove_round_walls", params, {{"in", Value::of(PointCloud{})}});
+    FAIL() << "expected an error";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("min_radius_m is above max_radius_m"), std::string::npos) << e.what();
+  }
+}
+
+// 0.6 m of a fixed ladder's face, 0.7 m away, its foot 1.2 m below and out
+// of view: too short for a whole ladder, taken as a face only when asked,
+// and stood on the floor.
+TEST(LadderAxis, AShortViewOfAFaceIsAHypothesisOnlyWhenAskedFor) {
+  const Model model = ladder_model();
+  PointCloud band;
+  add_ladder_front(band, 0.7, -0.3, 0.3);
+  std::map<std::string, Value> inputs{{"candidates", Value::of(band)}, {"model", Value::of(model)}, {"floor_z", Value::of(-1.2)}};
+  Params params;
+  params.set("tolerance_m", 0.08);
+  EXPECT_FALSE(run("registration.ladder_axis", params, inputs).at("found").get<bool>());
+  params.set("min_face_height_m", 0.35);
+  const auto out = run("registration.ladder_axis", params, inputs);
+  ASSERT_TRUE(out.at("found").get<bool>());
+  const Eigen::Matrix4d pose = out.at("pose").get<Pose>().matrix;
+  EXPECT_NEAR(pose(2, 3), -1.2, 1e-9);  // on the floor
+  // The model's origin is mid-depth, behind the face seen.
+  EXPECT_NEAR(pose(1, 3), 0.0, 0.03);
+  EXPECT_GT(pose(0, 3), 0.7);
+  EXPECT_LT(pose(0, 3), 0.8);
+  EXPECT_GT(pose(2, 2), 0.999);                         // rails up
+  EXPECT_GT(std::abs(pose(1, 0)), std::cos(3 * M_PI / 180));  // rungs along y
+}
+
+TEST(LadderAxis, AShortFaceSeenEdgeOnIsNoHypothesis) {
+  const Model model = ladder_model();
+  PointCloud band, edge_on;
+  add_ladder_front(band, 0.0, -0.3, 0.3);
+  for (const auto& p : band.points) edge_on.points.emplace_back(p.y() + 1.5, 0.02f * p.y(), p.z());  // the face in the plane y ~ 0
+  Params params;
+  params.set("tolerance_m", 0.08);
+  params.set("min_face_height_m", 0.35);
+  EXPECT_FALSE(run("registration.ladder_axis", params,
+                   {{"candidates", Value::of(edge_on)}, {"model", Value::of(model)}, {"floor_z", Value::of(-1.2)}})
+                   .at("found")
+                   .get<bool>());
+}
+
+namespace {
+
+// The posed model's points facing the sensor, with normals, whose height
+// in the cloud frame is within [z0, z1]: what a narrow field of view shows.
+PointCloud posed_band(const Model& model, const Eigen::Matrix4d& T, double z0, double z1) {
+  PointCloud band;
+  for (std::size_t i = 0; i < model.cloud.size(); ++i) {
+    const Eigen::Vector3d p = (T * model.cloud.points[i].cast<double>().homogeneous()).head<3>();
+    const Eigen::Vector3d n = T.topLeftCorner<3, 3>() * model.cloud.normals[i].cast<double>();
+    if (n.dot(-p) <= 0 || p.z() < z0 || p.z() > z1) continue;
+    band.points.push_back(p.cast<float>());
+    band.normals.push_back(n.cast<float>());
+  }
+  return band;
+}
+
+Eigen::Matrix4d leaning(double lean_deg) {
+  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+  T.topLeftCorner<3, 3>() = (Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(-lean_deg * M_PI / 180, Eigen::Vector3d::UnitX()))
+                                .toRotationMatrix();  // face toward the sensor at the origin
+  T.topRightCorner<3, 1>() = Eigen::Vector3d(0.8, 0.0, -1.2);
+  return T;
+}
+
+double lean_deg(const Eigen::Matrix4d& T) { return std::acos(std::clamp(T(2, 2), -1.0, 1.0)) * 180 / M_PI; }
+
+}  // namespace
+
+// 0.6 m of a ladder in view, 1 m above its foot: a lean under
+// upright_short_views_deg is taken as none; a larger one is kept.
+TEST(IcpCloud, AShortViewOfANearlyUprightLadderIsTakenAsUpright) {
+  Params read;
+  read.set("path", test::source_dir() + "/data/models/ladder.stl");
+  read.set("points", 20000);
+  const Model model = run("io.read_model", read, {}).at("model").get<Model>();
+  Params params;
+  params.set("upright_short_views_deg", 5.0);
+  for (double truth_lean : {2.0, 8.0}) {
+    const Eigen::Matrix4d truth = leaning(truth_lean);
+    const PointCloud band = posed_band(model, truth, -0.2, 0.4);
+    ASSERT_GT(band.size(), 200u);
+    const auto out = run("registration.icp_cloud", params,
+                         {{"model", Value::of(model.cloud)}, {"scene", Value::of(band)}, {"initial", Value::of(Pose{truth})},
+                          {"floor_z", Value::of(-1.2)}});
+    const Eigen::Matrix4d pose = out.at("pose").get<Pose>().matrix;
+    if (truth_lean < 5) {
+      EXPECT_NEAR(lean_deg(pose), 0.0, 1e-6);
+      // Turned about the points in view, which stay where they are.
+      const Eigen::Vector3d seen = truth.topRightCorner<3, 1>() + 1.3 * truth.block<3, 1>(0, 2);
+      const Eigen::Vector3d moved = pose.topRightCorner<3, 1>() + 1.3 * pose.block<3, 1>(0, 2);
+      EXPECT_LT((seen - moved).norm(), 0.02);
+    } else {
+      EXPECT_NEAR(lean_deg(pose), truth_lean, 1.0);
+    }
+  }
+}
