@@ -19,8 +19,8 @@
 //   - a short face (`min_face_height_m`): a fixed ladder seen from under a
 //     metre shows only the band of it the field of view leaves, too short
 //     for the above and often wider than tall. A flat, upright cluster as
-//     wide as the model, seen face on, is taken as its face, the rails
-//     upright; its score is weighed down by
+//     wide as the model, seen face on, is taken as its face, the rails the
+//     direction in it nearest to up; its score is weighed down by
 //     `short_face_weight`, so a whole ladder in view wins. Off by default.
 // The origin is put where the rail axis meets the floor, which settles the
 // one-rung-pitch sliding ambiguity key-point matching leaves open; a cluster
@@ -126,8 +126,9 @@ std::optional<Upright> upright_cluster(const PointCloud& cloud, std::vector<int>
 
 // A ladder's face seen close up, its foot and top outside the sensor's
 // field of view, can be wider than tall: its long axis is then no guide to
-// the rails. Only flat clusters with an upright face are taken, their
-// rails upright.
+// the rails. A ladder leans back but does not roll, so its rails are the
+// direction in its face nearest to up. Only flat clusters with an upright
+// face have one.
 std::optional<Upright> face_cluster(const PointCloud& cloud, const std::vector<int>& indices, double max_lean,
                                     double max_thickness) {
   Upright u;
@@ -139,10 +140,8 @@ std::optional<Upright> face_cluster(const PointCloud& cloud, const std::vector<i
   // Seen within 60 deg of face on (the sensor is at the origin): a flat
   // thing seen edge on shows no rungs or gaps to tell a ladder by.
   if (std::abs(normal.dot(u.shape.centroid.normalized())) < 0.5) return std::nullopt;
-  // Upright: a band this short pins its lean worse than the few degrees a
-  // fixed ladder (what is seen this close) has; refinement may lean it.
-  u.up = Eigen::Vector3d::UnitZ();
-  u.across = Eigen::Vector3d(normal.x(), normal.y(), 0).normalized().cross(u.up);
+  u.up = (Eigen::Vector3d::UnitZ() - normal.z() * normal).normalized();
+  u.across = normal.cross(u.up).normalized();
   u.short_face = true;
   return measured(std::move(u), indices);
 }
@@ -184,7 +183,7 @@ class LadderAxis : public Node {
     c.real("max_rail_angle_deg", 10, "largest angle between the two rails of a pair").range(0, 90).with_unit("deg");
     c.boolean("single_rails", false, "also make a hypothesis from each lone rail-thin upright cluster (ladders seen edge on)");
     c.real("min_face_height_m", 0, "a flat, upright cluster too short for the above but at least this tall is still taken as a ladder's "
-           "face, its rails upright (a fixed ladder seen from under 1 m, where the field of view "
+           "face, its rails the direction in it nearest to up (a fixed ladder seen from under 1 m, where the field of view "
            "cuts it short); 0: off").range(0, 100).with_unit("m");
     c.real("short_face_weight", 0.3, "a short face's shape score is weighed by this: its ends unseen, it is weaker evidence than a "
            "whole ladder").range(0, 1);
