@@ -94,7 +94,7 @@ nodes:
     type: geometry.ladder_description
   - id: verify
     type: verification.model_coverage
-    params: {inlier_m: 0.03, min_coverage: "${min_coverage}"}
+    params: {inlier_m: 0.03, min_coverage: "${min_coverage}", coverage_sigmas: 2, min_coverage_partial: 0.65}
   - id: to_sensor                # T_sensor_model = T_sensor_level * T_level_model
     type: geometry.compose_poses
   - id: rough_to_sensor

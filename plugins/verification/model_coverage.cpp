@@ -96,6 +96,14 @@ class ModelCoverage : public Node {
            "confirms as much of the model as a ladder").range(0, 1);
     c.real("max_hidden_share", 0.5, "more of the model hidden behind nearer returns than this is too little to tell").range(0, 1);
     c.integer("min_visible", 150, "fewer visible model points is too little to judge").range(1, 1e9);
+    c.real("min_coverage_partial", 0,
+           "the share needed when under partial_view_share of the model's side facing the sensor is in view (the rest "
+           "outside the field of view, between its lines or hidden), if above the others").range(0, 1);
+    c.real("partial_view_share", 0.5, "see min_coverage_partial").range(0, 1);
+    c.real("coverage_sigmas", 0,
+           "the confirmed share less this many of its standard errors (on the points in view) must reach the need: "
+           "a short view's few hundred points measure it only to several per cent; 0: the share itself")
+        .range(0, 10);
     c.real("hole_grid_m", 0.03, "spacing of the samples of the model's holes").range(0.001, 1).with_unit("m");
     c.real("max_hole_occupancy", 0.25, "share of hole samples the scene may fill (a wall fills them all)").range(0, 1);
     c.integer("min_hole_samples", 60,
@@ -118,6 +126,9 @@ class ModelCoverage : public Node {
     inlier_ = p.real("inlier_m");
     angular_step_ = p.real("angular_step_deg") * M_PI / 180.0;
     min_coverage_ = p.real("min_coverage");
+    coverage_sigmas_ = p.real("coverage_sigmas");
+    min_coverage_partial_ = p.real("min_coverage_partial");
+    partial_view_share_ = p.real("partial_view_share");
     min_coverage_without_holes_ = p.real("min_coverage_without_holes");
     max_hidden_share_ = p.real("max_hidden_share");
     min_visible_ = static_cast<std::size_t>(p.integer("min_visible"));
@@ -180,18 +191,29 @@ class ModelCoverage : public Node {
       return finish(false, 0.0, "too little of the model in sight to tell" + sight_text(j));
     const double coverage = j.coverage();
     const double occupancy = j.occupancy(min_hole_samples_);
-    const double needed = judge_holes ? min_coverage_ : std::max(min_coverage_, min_coverage_without_holes_);
-    char coverage_text[200], holes_text[200];
+    double needed = judge_holes ? min_coverage_ : std::max(min_coverage_, min_coverage_without_holes_);
+    // Seen only in part (cut by the field of view, or behind clutter), a
+    // ladder is judged on what is in view, and that must be confirmed more
+    // fully: a band of something else matches half of a ladder's band.
+    if (static_cast<double>(j.expected) < partial_view_share_ * static_cast<double>(j.facing))
+      needed = std::max(needed, min_coverage_partial_);
+    // The share is measured on the points in view: a few hundred (a short
+    // view) pin it to several per cent, and the share `coverage_sigmas`
+    // standard errors under it must still reach the need.
+    const double sure = coverage - coverage_sigmas_ * std::sqrt(coverage * (1 - coverage) / static_cast<double>(j.expected));
+    char coverage_text[260], holes_text[200], sure_text[80] = "";
+    if (coverage_sigmas_ > 0)
+      std::snprintf(sure_text, sizeof(sure_text), ", %.0f%% at %.3g standard errors under it", 100 * sure, coverage_sigmas_);
     std::snprintf(coverage_text, sizeof(coverage_text),
-                  "%.0f%% of %zu visible model points confirmed within %.0f mm or more with range (need %.0f%%)%s; ",
-                  100 * coverage, j.expected, 1000 * inlier_, 100 * needed, sight_text(j).c_str());
+                  "%.0f%% of %zu visible model points confirmed within %.0f mm or more with range (need %.0f%%%s)%s; ",
+                  100 * coverage, j.expected, 1000 * inlier_, 100 * needed, sure_text, sight_text(j).c_str());
     if (judge_holes)
       std::snprintf(holes_text, sizeof(holes_text), "%.0f%% of %zu hole samples filled (allow %.0f%%; %zu hidden by the model)",
                     100 * occupancy, j.holes, 100 * max_hole_occupancy_, j.holes_self_hidden);
     else
       std::snprintf(holes_text, sizeof(holes_text), "holes not judged: %zu in view, %zu hidden by the model (seen near edge on)",
                     j.holes, j.holes_self_hidden);
-    bool found = coverage >= needed && occupancy <= max_hole_occupancy_;
+    bool found = sure >= needed && occupancy <= max_hole_occupancy_;
     std::string reason = std::string(coverage_text) + holes_text;
     const double score = found ? coverage : std::min(coverage, 1.0 - occupancy);
 
@@ -367,7 +389,8 @@ class ModelCoverage : public Node {
     return samples;
   }
 
-  double min_coverage_without_holes_ = 0.62, max_hidden_share_ = 0.5;
+  double min_coverage_without_holes_ = 0.62, max_hidden_share_ = 0.5, coverage_sigmas_ = 0;
+  double min_coverage_partial_ = 0, partial_view_share_ = 0.5;
   double inlier_ = 0.03, angular_step_ = 0.6 * M_PI / 180, min_coverage_ = 0.5, max_range_ = 30, hole_grid_ = 0.03,
          max_hole_occupancy_ = 0.25, margin_ = 0.25, shift_margin_ = 0.05;
   std::size_t min_visible_ = 150, min_hole_samples_ = 60, min_end_samples_ = 5;

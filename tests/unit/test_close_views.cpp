@@ -200,3 +200,41 @@ TEST(IcpCloud, AShortViewOfANearlyUprightLadderIsTakenAsUpright) {
     }
   }
 }
+
+// A band of a ladder in view with one rail missing from the scan: half or
+// so of what is in view is confirmed. Enough for the plain share; not when
+// a partial view must be confirmed more fully, nor when the share must
+// clear the need by many standard errors of its own.
+TEST(ModelCoverage, APartialViewMustBeConfirmedMoreFully) {
+  const Model model = ladder_model();
+  const Eigen::Matrix4d pose = leaning(0.0);
+  PointCloud scan;
+  for (const auto& p : posed_band(model, pose, -0.3, 0.3).points)
+    if (p.y() > -0.2) scan.points.push_back(p);  // no left rail
+  const std::map<std::string, Value> inputs{{"model", Value::cloud_with_normals(model.cloud)},
+                                            {"scene", Value::of(scan)},
+                                            {"pose", Value::of(Pose{pose})},
+                                            {"view", Value::of(scan)},
+                                            {"floor_z", Value::of(-1.2)}};
+  Params plain;
+  const auto out = run("verification.model_coverage", plain, inputs);
+  const double coverage = out.at("score").get<double>();
+  ASSERT_TRUE(out.at("found").get<bool>()) << out.at("reason").get<std::string>();
+  ASSERT_GT(coverage, 0.5);
+  ASSERT_LT(coverage, 0.75);
+
+  Params partial;
+  partial.set("min_coverage_partial", 0.75);
+  const auto refused = run("verification.model_coverage", partial, inputs);
+  EXPECT_FALSE(refused.at("found").get<bool>()) << refused.at("reason").get<std::string>();
+  EXPECT_NE(refused.at("reason").get<std::string>().find("(need 75%"), std::string::npos) << refused.at("reason").get<std::string>();
+
+  Params sure;
+  sure.set("min_coverage", 0.6);
+  EXPECT_TRUE(run("verification.model_coverage", sure, inputs).at("found").get<bool>());
+  sure.set("coverage_sigmas", 10.0);  // 10 standard errors of a share measured on some 800 points: about 0.16
+  const auto unsure = run("verification.model_coverage", sure, inputs);
+  EXPECT_FALSE(unsure.at("found").get<bool>()) << unsure.at("reason").get<std::string>();
+  EXPECT_NE(unsure.at("reason").get<std::string>().find("at 10 standard errors under it"), std::string::npos)
+      << unsure.at("reason").get<std::string>();
+}
