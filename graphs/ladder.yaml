@@ -33,7 +33,7 @@ nodes:
 
   - id: level                    # the level frame: sensor at the origin, z against gravity
     type: geometry.gravity_frame
-    params: {gravity: "${gravity}", seed: "${seed}"}
+    params: {gravity: "${gravity}", clutter_tie_break: true, seed: "${seed}"}
 
   # --- pass 1: rough ---
   - id: search_volume            # all around the sensor (a 360 deg lidar sees behind it): 8 m each way, 3 m below to 4 m above

@@ -8,7 +8,10 @@
 // sensor whose normal is within `max_tilt` of the prior up is a floor
 // candidate; a direction is scored by the area of the planes parallel to it
 // (floor, box tops, ceiling) and square to it (walls, box sides), times a
-// prior that prefers directions near the prior up. The winning floor is
+// prior that prefers directions near the prior up; with clutter_tie_break,
+// a wall that scores within half of the floor is weighed against it by
+// what stands on each (drums, boxes and ladders stand on the floor), which
+// a sensor tilted about 45 deg in a box room needs. The winning floor is
 // refitted on every point of the scan near it, which is what makes the
 // level frame's floor flat to a fraction of a degree.
 #pragma once
@@ -44,6 +47,7 @@ struct GravityOptions {
   int iterations = 300;
   std::size_t max_sample = 40000;         // points looked at before thinning (stride sample)
   std::uint64_t seed = 1;
+  bool clutter_tie_break = false;         // a floor and a wall about as likely (within 2x): the one more stands on wins
 };
 
 namespace gravity_detail {
@@ -154,6 +158,36 @@ inline GravityEstimate estimate_gravity(const std::vector<Eigen::Vector3f>& poin
     } else if (score > runner_score) {
       runner_score = score;
       out.runner_up_deg = angle(planes[i].normal, planes[best].normal) * 180 / M_PI;
+    }
+  }
+  if (best >= 0 && o.clutter_tie_break) {
+    // A sensor tilted about 45 deg sees the floor and a wall about as far
+    // from its z, and in a box room both directions have the same planes
+    // parallel and square to them. What stands on the floor settles it:
+    // drums, boxes, the ladder's foot, all within a metre and a half
+    // above it, where only what stands near a wall is above the wall.
+    int other = -1;
+    double other_score = 0;
+    for (std::size_t i = 0; i < planes.size(); ++i) {
+      if (angle(planes[i].normal, out.up) > o.max_tilt_rad || planes[i].offset < 0.1) continue;
+      if (angle(planes[i].normal, planes[best].normal) < 60 * M_PI / 180) continue;
+      const double score = support(planes[i].normal) * prior(planes[i].normal);
+      if (score > other_score) other = static_cast<int>(i), other_score = score;
+    }
+    if (other >= 0 && other_score > 0.5 * best_score) {
+      const auto standing_on = [&](const Plane& plane) {
+        std::size_t n = 0;
+        for (const auto& p : remaining) {
+          const double height = plane.normal.dot(p.cast<double>()) + plane.offset;
+          n += height > 0.1 && height < 1.5;
+        }
+        return n;
+      };
+      if (standing_on(planes[other]) > 1.25 * standing_on(planes[best])) {
+        runner_score = best_score, out.runner_up_deg = angle(planes[other].normal, planes[best].normal) * 180 / M_PI;
+        best = other, best_score = other_score;
+        if (runner_score > best_score) std::swap(runner_score, best_score);
+      }
     }
   }
   if (best >= 0) {

@@ -61,6 +61,9 @@ class GravityFrame : public Node {
     c.real("max_tilt_deg", 50, "auto: the floor is looked for within this angle of the sensor's z").range(0, 90).with_unit("deg");
     c.real("floor_snap_deg", 5, "a given gravity is replaced by the floor's normal when one lies this close (0: never)")
         .range(0, 45).with_unit("deg");
+    c.boolean("clutter_tie_break", false,
+              "auto: when a wall scores about as well as the floor (a sensor tilted about 45 deg in a box room), take "
+              "the one with more points standing up to 1.5 m above it (drums, boxes, a ladder's foot stand on the floor)");
     c.integer("seed", 1, "seed of the plane fits").range(0, 4294967295.0);
     return c;
   }
@@ -73,6 +76,7 @@ class GravityFrame : public Node {
     options_.max_tilt_rad = p.real("max_tilt_deg") * M_PI / 180;
     snap_ = p.real("floor_snap_deg") * M_PI / 180;
     options_.seed = static_cast<std::uint64_t>(p.integer("seed"));
+    options_.clutter_tie_break = p.boolean("clutter_tie_break");
   }
 
   void process(ProcessContext& context) override {
