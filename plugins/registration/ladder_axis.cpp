@@ -245,7 +245,7 @@ class LadderAxis : public Node {
     if (context.has_input("attached")) {
       const PointCloud& source = context.input<PointCloud>("attached");
       for (auto& c : euclidean_clusters(source, tolerance_.m, min_points_, tolerance_.per_m, Clustering::grid, threads))
-        if (auto u = upright_cluster(source, std::move(c), 1.5)) attached.push_back(std::move(*u));  // any direction: its planes are judged
+        if (auto u = upright_cluster(source, std::move(c), M_PI)) attached.push_back(std::move(*u));  // any direction (a short view of a wall and its ladder is wider than tall): its planes are judged
       for (const auto& u : attached) to_split.push_back(&u);
     }
     std::vector<Upright> split;

@@ -238,3 +238,29 @@ TEST(ModelCoverage, APartialViewMustBeConfirmedMoreFully) {
   EXPECT_NE(unsure.at("reason").get<std::string>().find("at 10 standard errors under it"), std::string::npos)
       << unsure.at("reason").get<std::string>();
 }
+
+// The same band bolted to a wall 0.2 m behind it: one cluster too thick
+// for a ladder, and wider than tall (its long axis lies across), handed
+// over as `attached`; split along its planes, its face is still found.
+TEST(LadderAxis, AShortViewOfALadderOnItsWallIsSplitFromIt) {
+  const Model model = ladder_model();
+  PointCloud attached;
+  add_ladder_front(attached, 0.7, -0.3, 0.3);
+  for (double y = -0.6; y <= 0.6; y += 0.01)
+    for (double z = -0.3; z < 0.3; z += 0.02) attached.points.emplace_back(0.92, y, z);  // the wall
+  for (double side : {-0.2375, 0.2375})
+    for (double x = 0.72; x < 0.92; x += 0.01)
+      for (double z : {-0.2, 0.1}) attached.points.emplace_back(x, side, z);  // brackets
+  Params params;
+  params.set("tolerance_m", 0.08);
+  params.set("min_face_height_m", 0.35);
+  const auto out = run("registration.ladder_axis", params,
+                       {{"candidates", Value::of(PointCloud{})}, {"attached", Value::of(attached)}, {"model", Value::of(model)},
+                        {"floor_z", Value::of(-1.2)}});
+  ASSERT_TRUE(out.at("found").get<bool>());
+  const Eigen::Matrix4d pose = out.at("pose").get<Pose>().matrix;
+  EXPECT_NEAR(pose(2, 3), -1.2, 1e-9);
+  EXPECT_NEAR(pose(1, 3), 0.0, 0.03);
+  EXPECT_GT(pose(0, 3), 0.7);
+  EXPECT_LT(pose(0, 3), 0.8);
+}
