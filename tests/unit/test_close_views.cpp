@@ -8,6 +8,7 @@
 #include <cmath>
 #include <random>
 
+#include "../support/ladder_fixtures.hpp"
 #include "../support/test_support.hpp"
 #include "ladderflow/single_node.hpp"
 
@@ -16,7 +17,7 @@ using namespace ladderflow;
 namespace {
 
 std::map<std::string, Value> run(const std::string& type, const Params& params, std::map<std::string, Value> inputs) {
-  return run_single_node(test::registry(), type, params, std::move(inputs));
+  return test::run_node(type, params, std::move(inputs));
 }
 
 // The inside of a vertical cylinder wall, radius `r` around (cx, cy), from
@@ -57,12 +58,7 @@ std::size_t count_near_x(const PointCloud& cloud, double x) {
   return n;
 }
 
-Model ladder_model() {
-  Params params;
-  params.set("path", test::source_dir() + "/data/models/ladder.stl");
-  params.set("points", 6000);
-  return run("io.read_model", params, {}).at("model").get<Model>();
-}
+using test::ladder_model;
 
 }  // namespace
 
@@ -145,18 +141,10 @@ TEST(LadderAxis, AShortFaceSeenEdgeOnIsNoHypothesis) {
 
 namespace {
 
-// The posed model's points facing the sensor, with normals, whose height
-// in the cloud frame is within [z0, z1]: what a narrow field of view shows.
+// What a narrow field of view shows: the posed model's side facing the
+// sensor, with normals, between two heights.
 PointCloud posed_band(const Model& model, const Eigen::Matrix4d& T, double z0, double z1) {
-  PointCloud band;
-  for (std::size_t i = 0; i < model.cloud.size(); ++i) {
-    const Eigen::Vector3d p = (T * model.cloud.points[i].cast<double>().homogeneous()).head<3>();
-    const Eigen::Vector3d n = T.topLeftCorner<3, 3>() * model.cloud.normals[i].cast<double>();
-    if (n.dot(-p) <= 0 || p.z() < z0 || p.z() > z1) continue;
-    band.points.push_back(p.cast<float>());
-    band.normals.push_back(n.cast<float>());
-  }
-  return band;
+  return test::visible_scan(model, T, z0, z1, true);
 }
 
 Eigen::Matrix4d leaning(double lean_deg) {
@@ -175,10 +163,7 @@ double lean_deg(const Eigen::Matrix4d& T) { return std::acos(std::clamp(T(2, 2),
 // 0.6 m of a ladder in view, 1 m above its foot: a lean under
 // upright_short_views_deg is taken as none; a larger one is kept.
 TEST(IcpCloud, AShortViewOfANearlyUprightLadderIsTakenAsUpright) {
-  Params read;
-  read.set("path", test::source_dir() + "/data/models/ladder.stl");
-  read.set("points", 20000);
-  const Model model = run("io.read_model", read, {}).at("model").get<Model>();
+  const Model model = ladder_model(20000);
   Params params;
   params.set("upright_short_views_deg", 5.0);
   for (double truth_lean : {2.0, 8.0}) {

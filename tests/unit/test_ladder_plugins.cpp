@@ -1,11 +1,12 @@
 // The nodes of graphs/ladder.yaml and the FPFH baseline on inputs whose
-// answers are known.
+// answers are known (verification.model_coverage: test_model_coverage.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 #include <nlohmann/json.hpp>
 
+#include "../support/ladder_fixtures.hpp"
 #include "../support/test_support.hpp"
 #include "ladderflow/single_node.hpp"
 
@@ -14,33 +15,12 @@ using namespace ladderflow;
 namespace {
 
 std::map<std::string, Value> run(const std::string& type, const Params& params, std::map<std::string, Value> inputs) {
-  return run_single_node(test::registry(), type, params, std::move(inputs));
+  return test::run_node(type, params, std::move(inputs));
 }
 
-Model ladder_model(std::int64_t points = 6000) {
-  Params params;
-  params.set("path", test::source_dir() + "/data/models/ladder.stl");
-  params.set("points", points);
-  return run("io.read_model", params, {}).at("model").get<Model>();
-}
-
-// The posed model's points that face the sensor, as a clean "scan".
-PointCloud visible_scan(const Model& model, const Eigen::Matrix4d& T) {
-  PointCloud scan;
-  for (std::size_t i = 0; i < model.cloud.size(); ++i) {
-    const Eigen::Vector3d p = (T * model.cloud.points[i].cast<double>().homogeneous()).head<3>();
-    const Eigen::Vector3d n = T.topLeftCorner<3, 3>() * model.cloud.normals[i].cast<double>();
-    if (n.dot(-p) > 0) scan.points.push_back(p.cast<float>());
-  }
-  return scan;
-}
-
-Eigen::Matrix4d facing_pose(double x, double y, double yaw_deg, double floor_z) {
-  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
-  T.topLeftCorner<3, 3>() = Eigen::AngleAxisd(yaw_deg * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  T.topRightCorner<3, 1>() = Eigen::Vector3d(x, y, floor_z);
-  return T;
-}
+using test::facing_pose;
+using test::ladder_model;
+using test::visible_scan;
 
 }  // namespace
 
@@ -176,89 +156,6 @@ TEST(IcpCloud, AStepWithTooFewPairsStopsWithoutPclWritingToStderr) {
   EXPECT_EQ(printed, "");
   EXPECT_FALSE(out.at("converged").get<bool>());
   EXPECT_TRUE(out.at("pose").get<Pose>().matrix.isApprox(truth, 1e-9));
-}
-
-TEST(ModelCoverage, AcceptsALadderAndRejectsAWall) {
-  const Model model = ladder_model();
-  const Eigen::Matrix4d pose = facing_pose(2.0, 0.0, 90, -1.2);
-  Params params;
-  auto out = run("verification.model_coverage", params,
-                 {{"model", Value::cloud_with_normals(model.cloud)}, {"scene", Value::of(visible_scan(model, pose))}, {"pose", Value::of(Pose{pose})}});
-  EXPECT_TRUE(out.at("found").get<bool>()) << out.at("reason").get<std::string>();
-  EXPECT_GT(out.at("score").get<double>(), 0.9);
-  PointCloud wall;  // a wall where the ladder's face would be confirms every model point, and fills every hole
-  for (double y = -1; y <= 1; y += 0.01)
-    for (double z = -1.2; z < 2.0; z += 0.01) wall.points.emplace_back(1.975, y, z);
-  out = run("verification.model_coverage", params,
-            {{"model", Value::cloud_with_normals(model.cloud)}, {"scene", Value::of(wall)}, {"pose", Value::of(Pose{pose})}});
-  EXPECT_FALSE(out.at("found").get<bool>());
-  EXPECT_NE(out.at("reason").get<std::string>().find("hole samples filled"), std::string::npos) << out.at("reason").get<std::string>();
-  out = run("verification.model_coverage", params,
-            {{"model", Value::cloud_with_normals(model.cloud)}, {"scene", Value::of(PointCloud{})}, {"pose", Value::of(Pose{pose})},
-             {"hypothesis", Value::of(false)}});
-  EXPECT_FALSE(out.at("found").get<bool>());
-  EXPECT_EQ(out.at("reason").get<std::string>(), "no ladder-shaped cluster in the scan");
-}
-
-TEST(ModelCoverage, TheGridAndFlannCountTheSameConfirmedPointsAndFilledHoles) {
-  const Model model = ladder_model();
-  const Eigen::Matrix4d truth = facing_pose(3.0, 0.4, 75, -1.2);
-  // A noisy scan of the ladder, a patch of wall through its lower holes and scattered clutter.
-  PointCloud scene = visible_scan(model, truth);
-  std::mt19937 random(7);
-  std::normal_distribution<float> noise(0.f, 0.01f);
-  for (auto& p : scene.points) p += Eigen::Vector3f(noise(random), noise(random), noise(random));
-  for (double y = 0.2; y <= 0.6; y += 0.01)
-    for (double z = -1.2; z < -0.4; z += 0.01) scene.points.emplace_back(3.0 + 0.01 * std::sin(10 * y), y, z);
-  std::uniform_real_distribution<float> around(-1.5f, 1.5f);
-  for (int k = 0; k < 3000; ++k) scene.points.emplace_back(3.0f + around(random), 0.4f + around(random), 0.3f + around(random));
-  Params grid, flann;
-  flann.set("search", std::string("flann"));
-  for (const double along : {0.0, 0.02, 0.06, 0.3}) {
-    for (const double across : {0.0, 0.04}) {
-      Eigen::Matrix4d pose = truth;
-      pose.topRightCorner<3, 1>() += along * truth.block<3, 1>(0, 2) + across * truth.block<3, 1>(0, 0);
-      const std::map<std::string, Value> inputs{
-          {"model", Value::cloud_with_normals(model.cloud)}, {"scene", Value::of(scene)}, {"pose", Value::of(Pose{pose})}};
-      const auto a = run("verification.model_coverage", grid, inputs), b = run("verification.model_coverage", flann, inputs);
-      EXPECT_EQ(a.at("reason").get<std::string>(), b.at("reason").get<std::string>()) << "along " << along << " across " << across;
-      EXPECT_EQ(a.at("score").get<double>(), b.at("score").get<double>());
-      EXPECT_EQ(a.at("found").get<bool>(), b.at("found").get<bool>());
-      EXPECT_EQ(a.at("origin").get<std::string>(), b.at("origin").get<std::string>());
-    }
-  }
-  Params wrong;
-  wrong.set("search", std::string("kdtree"));
-  try {
-    run("verification.model_coverage", wrong,
-        {{"model", Value::cloud_with_normals(model.cloud)}, {"scene", Value::of(scene)}, {"pose", Value::of(Pose{truth})}});
-    ADD_FAILURE() << "an unknown search must be refused";
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("search must be grid or flann, not 'kdtree'"), std::string::npos) << e.what();
-  }
-}
-
-TEST(ModelCoverage, DoesNotJudgeHolesTheLadderHidesEdgeOn) {
-  const Model model = ladder_model();
-  // Edge on: the sensor looks along the rungs, the near rail hides the rest.
-  const Eigen::Matrix4d edge_on = facing_pose(3.0, 0.0, 0, -1.2);
-  PointCloud rail_side = visible_scan(model, edge_on);
-  for (double z = -1.2; z < 1.8; z += 0.02)  // and clutter right behind it, where the holes are
-    for (double x = 3.05; x < 3.4; x += 0.02) rail_side.points.emplace_back(x, 0.0, z);
-  Params params;
-  const auto out = run("verification.model_coverage", params,
-                       {{"model", Value::cloud_with_normals(model.cloud)}, {"scene", Value::of(rail_side)}, {"pose", Value::of(Pose{edge_on})}});
-  const std::string reason = out.at("reason").get<std::string>();
-  EXPECT_NE(reason.find("holes not judged"), std::string::npos) << reason;
-  // Face on, the same kind of clutter in the holes is judged and refused.
-  const Eigen::Matrix4d face_on = facing_pose(3.0, 0.0, 90, -1.2);
-  PointCloud filled = visible_scan(model, face_on);
-  for (double z = -1.2; z < 1.8; z += 0.01)
-    for (double y = -0.2; y < 0.2; y += 0.01) filled.points.emplace_back(3.0, y, z);
-  const auto refused = run("verification.model_coverage", params,
-                           {{"model", Value::cloud_with_normals(model.cloud)}, {"scene", Value::of(filled)}, {"pose", Value::of(Pose{face_on})}});
-  EXPECT_FALSE(refused.at("found").get<bool>());
-  EXPECT_NE(refused.at("reason").get<std::string>().find("0 hidden by the model"), std::string::npos) << refused.at("reason").get<std::string>();
 }
 
 TEST(SelectPose, PrefersThePreferredWhenGiven) {
@@ -415,42 +312,3 @@ TEST(RemoveVeilPoints, RemovesTheSheetAlongTheBeamsAndKeepsARail) {
   EXPECT_EQ(rail_kept, cloud.size() - veil);
 }
 
-// One rung pitch up the rails, every rung lines up again: the rails' ends
-// in view must refuse the shifted pose.
-TEST(ModelCoverage, RefusesAPoseOneRungPitchAlongTheRails) {
-  const Model model = ladder_model();
-  const Eigen::Matrix4d pose = facing_pose(2.5, 0.0, 90, -1.2);
-  PointCloud scan = visible_scan(model, pose);
-  Params params;
-  const auto right = run("verification.model_coverage", params,
-                         {{"model", Value::cloud_with_normals(model.cloud)}, {"scene", Value::of(scan)}, {"pose", Value::of(Pose{pose})},
-                          {"view", Value::of(scan)}});
-  EXPECT_TRUE(right.at("found").get<bool>()) << right.at("reason").get<std::string>();
-  EXPECT_EQ(nlohmann::json::parse(right.at("origin").get<std::string>())["along_rails"], "decided");
-  for (double shift : {0.3, -0.3, 0.6}) {
-    Eigen::Matrix4d wrong = pose;
-    wrong(2, 3) += shift;
-    const auto out = run("verification.model_coverage", params,
-                         {{"model", Value::cloud_with_normals(model.cloud)}, {"scene", Value::of(scan)}, {"pose", Value::of(Pose{wrong})},
-                          {"view", Value::of(scan)}});
-    EXPECT_FALSE(out.at("found").get<bool>()) << "shift " << shift << ": " << out.at("reason").get<std::string>();
-  }
-}
-
-// Only the middle of a tall ladder in view: found, the origin ambiguous by the pitch.
-TEST(ModelCoverage, SaysTheOriginIsAmbiguousWhenNeitherEndIsInView) {
-  const Model model = ladder_model();
-  const Eigen::Matrix4d pose = facing_pose(1.5, 0.0, 90, -1.2);
-  PointCloud scan;
-  for (const auto& p : visible_scan(model, pose).points)
-    if (p.z() > -0.6 && p.z() < 0.9) scan.points.push_back(p);  // the rails' ends out of the field of view
-  Params params;
-  const auto out = run("verification.model_coverage", params,
-                       {{"model", Value::cloud_with_normals(model.cloud)}, {"scene", Value::of(scan)}, {"pose", Value::of(Pose{pose})},
-                        {"view", Value::of(scan)}, {"floor_z", Value::of(-1.2)}});
-  EXPECT_TRUE(out.at("found").get<bool>()) << out.at("reason").get<std::string>();
-  const auto origin = nlohmann::json::parse(out.at("origin").get<std::string>());
-  EXPECT_EQ(origin["along_rails"], "ambiguous") << origin.dump();
-  EXPECT_NEAR(origin["step_m"].get<double>(), 0.3, 0.01);
-  EXPECT_EQ(origin["origin_from"], "floor");
-}

@@ -1,0 +1,51 @@
+// Inputs whose answers are known, shared by the ladder nodes' tests: the
+// bundled ladder model, posed, and what a sensor at the origin sees of it.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <map>
+#include <string>
+
+#include "ladderflow/single_node.hpp"
+#include "test_support.hpp"
+
+namespace ladderflow::test {
+
+inline std::map<std::string, Value> run_node(const std::string& type, const Params& params, std::map<std::string, Value> inputs) {
+  return run_single_node(registry(), type, params, std::move(inputs));
+}
+
+// data/models/ladder.stl sampled to `points` points with normals.
+inline Model ladder_model(std::int64_t points = 6000) {
+  Params params;
+  params.set("path", source_dir() + "/data/models/ladder.stl");
+  params.set("points", points);
+  return run_node("io.read_model", params, {}).at("model").get<Model>();
+}
+
+// The posed model's points that face the sensor, with their normals when
+// `with_normals`, whose height is within [z0, z1]: a clean "scan" (a
+// narrow field of view when the band is short).
+inline PointCloud visible_scan(const Model& model, const Eigen::Matrix4d& T, double z0 = -1e9, double z1 = 1e9,
+                               bool with_normals = false) {
+  PointCloud scan;
+  for (std::size_t i = 0; i < model.cloud.size(); ++i) {
+    const Eigen::Vector3d p = (T * model.cloud.points[i].cast<double>().homogeneous()).head<3>();
+    const Eigen::Vector3d n = T.topLeftCorner<3, 3>() * model.cloud.normals[i].cast<double>();
+    if (n.dot(-p) <= 0 || p.z() < z0 || p.z() > z1) continue;
+    scan.points.push_back(p.cast<float>());
+    if (with_normals) scan.normals.push_back(n.cast<float>());
+  }
+  return scan;
+}
+
+// Upright at (x, y) on the floor at `floor_z`, turned `yaw_deg` about z.
+inline Eigen::Matrix4d facing_pose(double x, double y, double yaw_deg, double floor_z) {
+  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+  T.topLeftCorner<3, 3>() = Eigen::AngleAxisd(yaw_deg * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T.topRightCorner<3, 1>() = Eigen::Vector3d(x, y, floor_z);
+  return T;
+}
+
+}  // namespace ladderflow::test
