@@ -12,7 +12,7 @@
 
 namespace ladderflow::test {
 
-inline std::map<std::string, Value> run_node(const std::string& type, const Params& params, std::map<std::string, Value> inputs) {
+inline std::map<std::string, Value> run(const std::string& type, const Params& params, std::map<std::string, Value> inputs) {
   return run_single_node(registry(), type, params, std::move(inputs));
 }
 
@@ -21,7 +21,7 @@ inline Model ladder_model(std::int64_t points = 6000) {
   Params params;
   params.set("path", source_dir() + "/data/models/ladder.stl");
   params.set("points", points);
-  return run_node("io.read_model", params, {}).at("model").get<Model>();
+  return run("io.read_model", params, {}).at("model").get<Model>();
 }
 
 // The posed model's points that face the sensor, with their normals when

@@ -16,9 +16,7 @@ using namespace ladderflow;
 
 namespace {
 
-std::map<std::string, Value> run(const std::string& type, const Params& params, std::map<std::string, Value> inputs) {
-  return test::run_node(type, params, std::move(inputs));
-}
+using test::run;
 
 // The inside of a vertical cylinder wall, radius `r` around (cx, cy), from
 // the floor at z = -1.2 to 3 m above it, every 3 cm, with 1 cm of noise.

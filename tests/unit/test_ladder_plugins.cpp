@@ -14,10 +14,7 @@ using namespace ladderflow;
 
 namespace {
 
-std::map<std::string, Value> run(const std::string& type, const Params& params, std::map<std::string, Value> inputs) {
-  return test::run_node(type, params, std::move(inputs));
-}
-
+using test::run;
 using test::facing_pose;
 using test::ladder_model;
 using test::visible_scan;

@@ -11,18 +11,7 @@
 #include "../support/test_support.hpp"
 
 using namespace ladderflow;
-
-namespace {
-
-std::map<std::string, Value> run(const std::string& type, const Params& params, std::map<std::string, Value> inputs) {
-  return test::run_node(type, params, std::move(inputs));
-}
-
-using test::facing_pose;
-using test::ladder_model;
-using test::visible_scan;
-
-}  // namespace
+using namespace ladderflow::test;  // run, ladder_model, visible_scan, facing_pose
 
 TEST(ModelCoverage, AcceptsALadderAndRejectsAWall) {
   const Model model = ladder_model();
