@@ -44,7 +44,7 @@ nodes:
     params: {leaf_m: 0.03}
   - id: round_wall             # inside a tower or a tank: no plane takes a curved wall without the ladder in front of it
     type: filters.remove_round_walls
-    params: {distance_m: 0.05, max_distance_m: 0.1, seed: "${seed}"}
+    params: {distance_m: 0.05, max_distance_m: 0.1, max_iterations: 200, seed: "${seed}"}
   - id: planes
     type: filters.remove_planes
     params: {distance_m: 0.02, min_area_m2: 1.5, max_kept_planes: 3, max_fit_points: 4000, max_iterations: 150, cell_m: 0.03, noise_adaptive: true, ransac: own, seed: "${seed}"}

@@ -109,22 +109,51 @@ class RemoveRoundWalls : public Node {
       double x = 0, y = 0;
       float low = std::numeric_limits<float>::max(), high = std::numeric_limits<float>::lowest();
       std::size_t count = 0;
+      void add(const Eigen::Vector3f& p) {
+        x += p.x(), y += p.y(), ++count;
+        low = std::min(low, p.z()), high = std::max(high, p.z());
+      }
     };
-    std::unordered_map<std::int64_t, Column> columns;
-    for (const auto& p : cloud.points) {
+    struct Cell {
+      std::int64_t gx, gy;
+    };
+    std::vector<Cell> cells(cloud.size(), Cell{0, 0});
+    std::vector<char> usable(cloud.size(), 0);
+    std::int64_t lo_x = std::numeric_limits<std::int64_t>::max(), lo_y = lo_x, hi_x = std::numeric_limits<std::int64_t>::min(), hi_y = hi_x;
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      const auto& p = cloud.points[i];
       if (!p.allFinite()) continue;
       const double gx = std::floor(p.x() / cell_), gy = std::floor(p.y() / cell_);
       if (std::abs(gx) > 1e6 || std::abs(gy) > 1e6) continue;
-      Column& c = columns[static_cast<std::int64_t>(gx) * 4000003 + static_cast<std::int64_t>(gy)];
-      c.x += p.x(), c.y += p.y(), ++c.count;
-      c.low = std::min(c.low, p.z()), c.high = std::max(c.high, p.z());
+      cells[i] = {static_cast<std::int64_t>(gx), static_cast<std::int64_t>(gy)};
+      usable[i] = 1;
+      lo_x = std::min(lo_x, cells[i].gx), hi_x = std::max(hi_x, cells[i].gx);
+      lo_y = std::min(lo_y, cells[i].gy), hi_y = std::max(hi_y, cells[i].gy);
     }
-    // In key order, so the seeded order below does not depend on the hash map's.
+    // The tall columns in (x, y) cell order, so the seeded order below
+    // depends on neither the table nor the hash map. A dense table when the
+    // cloud spans few enough cells (the search volume's 16 x 16 m is 100k),
+    // a hash map otherwise; each sums a column's points in cloud order.
     std::vector<std::pair<std::int64_t, Eigen::Vector2d>> tall;
-    for (const auto& [key, c] : columns)
-      if (c.high - c.low >= min_height_) tall.emplace_back(key, Eigen::Vector2d(c.x / c.count, c.y / c.count));
+    const auto keep = [&](std::int64_t key, const Column& c) {
+      if (c.count && c.high - c.low >= min_height_) tall.emplace_back(key, Eigen::Vector2d(c.x / c.count, c.y / c.count));
+    };
+    const auto key_of = [](std::int64_t gx, std::int64_t gy) { return gx * 4000003 + gy; };
+    if (lo_x <= hi_x && static_cast<double>(hi_x - lo_x + 1) * static_cast<double>(hi_y - lo_y + 1) <= 4e6) {
+      const std::size_t ny = static_cast<std::size_t>(hi_y - lo_y + 1);
+      std::vector<Column> table(static_cast<std::size_t>(hi_x - lo_x + 1) * ny);
+      for (std::size_t i = 0; i < cloud.size(); ++i)
+        if (usable[i]) table[static_cast<std::size_t>(cells[i].gx - lo_x) * ny + static_cast<std::size_t>(cells[i].gy - lo_y)].add(cloud.points[i]);
+      for (std::size_t k = 0; k < table.size(); ++k)
+        keep(key_of(lo_x + static_cast<std::int64_t>(k / ny), lo_y + static_cast<std::int64_t>(k % ny)), table[k]);
+    } else {
+      std::unordered_map<std::int64_t, Column> columns;
+      for (std::size_t i = 0; i < cloud.size(); ++i)
+        if (usable[i]) columns[key_of(cells[i].gx, cells[i].gy)].add(cloud.points[i]);
+      for (const auto& [key, c] : columns) keep(key, c);
+      std::sort(tall.begin(), tall.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    }
     if (tall.size() < 30) return std::nullopt;
-    std::sort(tall.begin(), tall.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     pcl::PointCloud<pcl::PointXYZ>::Ptr flat(new pcl::PointCloud<pcl::PointXYZ>);
     for (int k : seeded_permutation(tall.size(), seed_))
       flat->push_back(pcl::PointXYZ(static_cast<float>(tall[k].second.x()), static_cast<float>(tall[k].second.y()), 0.0f));

@@ -72,6 +72,21 @@ TEST(RemoveRoundWalls, TakesTheTowerWallAndLeavesTheLadderInFrontOfIt) {
   EXPECT_LT(kept.size(), ladder + 0.02 * (cloud.size() - ladder));  // and all but the wall's stray points go
 }
 
+// A point 10 km off makes the x, y grid too large for a table: the hash
+// map's columns give the very same wall.
+TEST(RemoveRoundWalls, TheTableAndTheHashMapFindTheSameWall) {
+  std::mt19937 rng(7);
+  PointCloud near;
+  add_round_wall(near, 0.6, 0.0, 2.0, rng);
+  add_ladder_front(near, 2.4, -1.1, 1.7);
+  PointCloud far = near;
+  far.points.emplace_back(1e4f, 1e4f, 0.0f);
+  const auto a = run("filters.remove_round_walls", Params(), {{"in", Value::of(near)}});
+  const auto b = run("filters.remove_round_walls", Params(), {{"in", Value::of(far)}});
+  EXPECT_EQ(a.at("radius_m").get<double>(), b.at("radius_m").get<double>());
+  EXPECT_EQ(a.at("out").get<PointCloud>().size() + 1, b.at("out").get<PointCloud>().size());
+}
+
 TEST(RemoveRoundWalls, LeavesABoxRoomAndATankSeenFromOutsideAlone) {
   PointCloud box;
   add_box_room(box);
