@@ -28,6 +28,7 @@ add_library(ladderflow_io_files OBJECT
   io/cloud_file.cpp
   io/cloud_write.cpp
   io/pcd_header_check.cpp
+  io/pcd_read.cpp
   io/ply_file.cpp
   io/mesh_file.cpp)
 target_link_libraries(ladderflow_io_files PRIVATE ladderflow_framework Boost::boost)

@@ -1,4 +1,5 @@
 #include "pcd_header_check.hpp"
+#include "pcd_layout.hpp"
 
 #include "ascii_number.hpp"
 #include "file_bytes.hpp"
@@ -15,8 +16,9 @@
 #include <string_view>
 #include <vector>
 
-namespace ladderflow {
 
+namespace ladderflow {
+namespace pcd {
 namespace {
 
 bool whole_number(const std::string& text, std::size_t& out) {
@@ -83,23 +85,8 @@ std::string compressed_body_problem(const char* body, std::size_t body_bytes, st
   return "";
 }
 
-// The most values an ASCII row is read with: a header of many counted
-// fields would otherwise have value_names take gigabytes.
-constexpr std::size_t kRowValues = 100000;
 
-// The header's fields, with where each lies in a point (binary), in the
-// field-after-field block (binary_compressed) and in an ASCII row.
-struct PcdLayout {
-  std::string data;
-  std::vector<std::string> names;
-  std::vector<char> types;
-  std::vector<std::size_t> sizes, counts, in_point, in_row;
-  std::vector<std::string> value_names;  // an ASCII row's values, a field of COUNT n giving n (at most kRowValues)
-  std::size_t row_values = 0;            // how many values a point has by the header (not capped)
-  std::size_t points = 0, point_bytes = 0, header_bytes = 0;
-  int header_lines = 0;
-  bool header_ended = false;  // the DATA line ends with its '\n' inside the text parsed
-};
+}  // namespace
 
 // The next line of `text` from `at`, as std::getline gives it (without
 // its '\n'; the last one may have none). False at the end.
@@ -194,13 +181,6 @@ std::string parse_header(std::string_view text, std::size_t file_size, PcdLayout
   return "";
 }
 
-// Which fields give the cloud's x y z (and normals), by their index in the
-// header; -1 for normals the file lacks.
-struct Wanted {
-  int field[6] = {-1, -1, -1, -1, -1, -1};
-  bool normals() const { return field[3] >= 0; }
-};
-
 Wanted wanted_fields(const std::string& path, const PcdLayout& layout) {
   auto find = [&](const char* name) -> int {
     for (std::size_t k = 0; k < layout.names.size(); ++k)
@@ -229,62 +209,6 @@ Wanted wanted_fields(const std::string& path, const PcdLayout& layout) {
   }
   for (int i = 0; i < 3; ++i) wanted.field[3 + i] = normals[i];
   return wanted;
-}
-
-// Where a cloud's float goes: axis `axis` of every Vector3f of `out`
-// (three floats each, nothing between them).
-static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float));
-float* axis_of(std::vector<Eigen::Vector3f>& out, int axis) { return out.data()->data() + axis; }
-
-// Field values of n points at `base`, `stride` bytes apart, converted to
-// float into every third float of `out` (one axis of the points): one
-// loop per type, so that the common float field is a plain copy.
-void copy_field(const unsigned char* base, std::size_t stride, std::size_t n, char type, std::size_t size, float* out) {
-  auto loop = [&](auto zero) {
-    using T = decltype(zero);
-    for (std::size_t i = 0; i < n; ++i) {
-      T value;
-      std::memcpy(&value, base + i * stride, sizeof value);  // little-endian, as PCL writes on this machine
-      out[3 * i] = static_cast<float>(value);
-    }
-  };
-  if (type == 'F') size == 4 ? loop(float{}) : loop(double{});
-  else if (type == 'I') size == 1 ? loop(std::int8_t{}) : size == 2 ? loop(std::int16_t{}) : loop(std::int32_t{});
-  else size == 1 ? loop(std::uint8_t{}) : size == 2 ? loop(std::uint16_t{}) : loop(std::uint32_t{});
-}
-
-// A body laid out point after point (binary) or field after field (the
-// unpacked binary_compressed one).
-PointCloud binary_points(const unsigned char* body, const PcdLayout& layout, const Wanted& wanted, bool field_after_field) {
-  const std::size_t n = layout.points;
-  PointCloud cloud;
-  cloud.points.resize(n);  // Eigen leaves them unset: no pass to zero them
-  if (wanted.normals()) cloud.normals.resize(n);
-  if (n == 0) return cloud;
-  const int x = wanted.field[0], y = wanted.field[1], z = wanted.field[2];
-  const bool packed_xyz = !field_after_field && layout.types[x] == 'F' && layout.sizes[x] == 4 && layout.types[y] == 'F' &&
-                          layout.sizes[y] == 4 && layout.types[z] == 'F' && layout.sizes[z] == 4 &&
-                          layout.in_point[y] == layout.in_point[x] + 4 && layout.in_point[z] == layout.in_point[x] + 8;
-  if (packed_xyz && layout.point_bytes == 12) {
-    std::memcpy(cloud.points.data()->data(), body, n * 12);  // the whole body is the points
-  } else if (packed_xyz) {
-    const unsigned char* at = body + layout.in_point[x];
-    for (std::size_t i = 0; i < n; ++i, at += layout.point_bytes) std::memcpy(cloud.points[i].data(), at, 12);
-  } else {
-    for (int axis = 0; axis < 3; ++axis) {
-      const int k = wanted.field[axis];
-      const unsigned char* base = body + (field_after_field ? n * layout.in_point[k] : layout.in_point[k]);
-      copy_field(base, field_after_field ? layout.sizes[k] : layout.point_bytes, n, layout.types[k], layout.sizes[k],
-                 axis_of(cloud.points, axis));
-    }
-  }
-  for (int axis = 0; axis < 3 && wanted.normals(); ++axis) {
-    const int k = wanted.field[3 + axis];
-    const unsigned char* base = body + (field_after_field ? n * layout.in_point[k] : layout.in_point[k]);
-    copy_field(base, field_after_field ? layout.sizes[k] : layout.point_bytes, n, layout.types[k], layout.sizes[k],
-               axis_of(cloud.normals, axis));
-  }
-  return cloud;
 }
 
 // PCL's PCDReader reads a word as 0, a short row with zeros and a long one
@@ -353,72 +277,14 @@ std::string ascii_body(char* text, std::size_t size, const PcdLayout& layout, co
   return "";
 }
 
-[[noreturn]] void fail(const std::string& path, const std::string& what) {
-  throw std::runtime_error(path + ": malformed pcd file: " + what);
-}
-
-// A body of bare x y z floats is the cloud's own memory layout.
-bool bare_xyz(const PcdLayout& layout, const Wanted& wanted) {
-  if (layout.data != "binary" || layout.point_bytes != 12 || wanted.normals()) return false;
-  for (int axis = 0; axis < 3; ++axis) {
-    const int k = wanted.field[axis];
-    if (layout.types[k] != 'F' || layout.sizes[k] != 4 || layout.in_point[k] != 4 * std::size_t(axis)) return false;
-  }
-  return true;
-}
-
-}  // namespace
+}  // namespace pcd
 
 std::string pcd_header_problem(const std::string& path) {
   FileBytes file(path);
-  PcdLayout layout;
-  const std::string problem = parse_header(std::string_view(file.data(), file.size()), file.size(), layout);
+  pcd::PcdLayout layout;
+  const std::string problem = pcd::parse_header(std::string_view(file.data(), file.size()), file.size(), layout);
   if (!problem.empty() || layout.data != "ascii") return problem;
-  return ascii_body(file.data(), file.size(), layout, nullptr, nullptr);
-}
-
-PointCloud read_pcd_points(const std::string& path) {
-  const FileReader reader(path);
-  // A scan of bare x y z floats is read from the file straight into its
-  // points, after a look at the header: one copy, and no buffer of the
-  // file's size to fault in and free (half the time of a fresh process).
-  constexpr std::size_t kHead = 1 << 16;
-  if (reader.size() > kHead) {
-    std::string head(kHead, '\0');
-    head.resize(reader.read_at(0, head.data(), kHead));
-    PcdLayout layout;
-    if (parse_header(head, reader.size(), layout).empty() && layout.header_ended && layout.data == "binary") {
-      const Wanted wanted = wanted_fields(path, layout);
-      if (bare_xyz(layout, wanted) && layout.points > 0) {
-        PointCloud cloud;
-        cloud.points.resize(layout.points);
-        char* to = reinterpret_cast<char*>(cloud.points.data()->data());
-        const std::size_t bytes = layout.points * 12, in_head = std::min(bytes, head.size() - layout.header_bytes);
-        std::memcpy(to, head.data() + layout.header_bytes, in_head);
-        if (reader.read_at(layout.header_bytes + in_head, to + in_head, bytes - in_head) != bytes - in_head)
-          fail(path, "the file is truncated: it became shorter while it was read");
-        return cloud;
-      }
-    }
-  }
-  FileBytes file(reader);
-  PcdLayout layout;
-  const std::string problem = parse_header(std::string_view(file.data(), file.size()), file.size(), layout);
-  if (!problem.empty()) fail(path, problem);
-  const Wanted wanted = wanted_fields(path, layout);
-  if (layout.data == "ascii") {
-    PointCloud cloud;
-    const std::string body_problem = ascii_body(file.data(), file.size(), layout, &wanted, &cloud);
-    if (!body_problem.empty()) fail(path, body_problem);
-    return cloud;
-  }
-  const auto* body = reinterpret_cast<const unsigned char*>(file.data()) + layout.header_bytes;
-  if (layout.data == "binary") return binary_points(body, layout, wanted, false);
-  std::uint32_t sizes[2];
-  std::memcpy(sizes, body, sizeof sizes);  // checked: present and consistent with the header
-  std::unique_ptr<unsigned char[]> unpacked(new unsigned char[sizes[1] + 1]);
-  if (!lzf_unpack(body + sizeof sizes, sizes[0], unpacked.get(), sizes[1])) fail(path, "the compressed body is not valid LZF data");
-  return binary_points(unpacked.get(), layout, wanted, true);
+  return pcd::ascii_body(file.data(), file.size(), layout, nullptr, nullptr);
 }
 
 }  // namespace ladderflow
