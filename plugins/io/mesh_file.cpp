@@ -8,6 +8,7 @@
 #include <pcl/search/kdtree.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <random>
 #include <stdexcept>
 
@@ -91,6 +92,16 @@ PointCloud sample_mesh(const std::vector<Eigen::Vector3f>& vertices, const std::
 
 PointCloud model_from_cloud(const std::string& path, PointCloud cloud, std::string& how) {
   if (cloud.size() < 3) throw std::runtime_error(path + ": the model has fewer than 3 points");
+  // A model is metres across; coordinates near float's limit overflow the
+  // k-d tree's extents below, which then recurses without end (fuzz_pcd).
+  float farthest = 0;
+  for (const auto& p : cloud.points) farthest = std::max(farthest, p.cwiseAbs().maxCoeff());
+  if (farthest > 1e9f) {
+    char text[112];
+    std::snprintf(text, sizeof(text), ": the model's points reach %.3g m from the origin (more than 1e9 m): not a model in metres",
+                  static_cast<double>(farthest));
+    throw std::runtime_error(path + text);
+  }
   how = "read " + std::to_string(cloud.size()) + " model points as they are";
   if (!cloud.has_normals()) {
     estimate_outward_normals(cloud);

@@ -115,7 +115,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Hostile{"empty.stl", "model"}, Hostile{"empty.obj", "model"}, Hostile{"random.stl", "model"},
                       Hostile{"random.obj", "model"}, Hostile{"truncated.stl", "model"}, Hostile{"zero_area.stl", "model"},
                       Hostile{"nan_faces.obj", "model"}, Hostile{"nan_faces.stl", "model"},
-                      Hostile{"coordinates_1e30.pcd", "model"},
+                      Hostile{"coordinates_1e30.pcd", "model"}, Hostile{"model_coordinates_2e38.pcd", "model"},
                       // Out-of-bounds reads and writes and an unbounded allocation in
                       // the rewritten readers, reproduced by fuzz_ply and fuzz_pcd under
                       // AddressSanitizer (tests/unit/test_reader_regressions.cpp checks

@@ -231,3 +231,12 @@ TEST_F(ReaderRegression, AsciiPcdDeclaringFarMorePointsThanItHolds) {
   EXPECT_EQ(error_of("io.read_cloud", path), message);
   EXPECT_EQ(error_of("io.read_model", path), message);
 }
+
+// A model of bare points 2.6e38 m out (a fuzz_pcd input): the k-d tree of
+// its normal estimation overflowed its extents and recursed until the
+// stack ran out.
+TEST_F(ReaderRegression, AModelOfPointsNearFloatsLimit) {
+  const std::string path = test::source_dir() + "/tests/hostile/model_coordinates_2e38.pcd";
+  EXPECT_EQ(error_of("io.read_model", path),
+            path + ": the model's points reach 2.62e+38 m from the origin (more than 1e9 m): not a model in metres");
+}
