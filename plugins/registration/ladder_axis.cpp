@@ -20,7 +20,8 @@
 //   - a short face (`min_face_height_m`): a fixed ladder seen from under a
 //     metre shows only the band of it the field of view leaves, too short
 //     for the above and often wider than tall. A flat, upright cluster as
-//     wide as the model, seen face on, is taken as its face, the rails the
+//     wide as the model, seen face on and mostly open (`max_face_fill`:
+//     a box's face is solid), is taken as its face, the rails the
 //     direction in it nearest to up; its score is weighed down by
 //     `short_face_weight`, so a whole ladder in view wins. Off by default.
 // The origin is put where the rail axis meets the floor, which settles the
@@ -87,6 +88,9 @@ class LadderAxis : public Node {
     c.real("min_face_height_m", 0, "a flat, upright cluster too short for the above but at least this tall is still taken as a ladder's "
            "face, its rails the direction in it nearest to up (a fixed ladder seen from under 1 m, where the field of view "
            "cuts it short); 0: off").range(0, 100).with_unit("m");
+    c.real("max_face_fill", 1.0,
+           "a short face may fill at most this share of its rectangle (4 cm cells): a ladder's is mostly open between "
+           "rails and rungs, a box's or a panel's is not").range(0, 1);
     c.real("short_face_weight", 0.3, "a short face's shape score is weighed by this: its ends unseen, it is weaker evidence than a "
            "whole ladder").range(0, 1);
     return c;
@@ -104,6 +108,7 @@ class LadderAxis : public Node {
     single_rails_ = p.boolean("single_rails");
     min_face_height_ = p.real("min_face_height_m");
     short_face_weight_ = p.real("short_face_weight");
+    max_face_fill_ = p.real("max_face_fill");
   }
 
   void process(ProcessContext& context) override {
@@ -126,7 +131,8 @@ class LadderAxis : public Node {
         return into.push_back(std::move(*u));
       if (min_face_height_ <= 0) return;
       if (auto f = face_cluster(source, indices, max_lean_, max_face_thickness);
-          f && f->height() >= min_face_height_ && f->height() < min_height && f->width() > 0.5 * size.width)
+          f && f->height() >= min_face_height_ && f->height() < min_height && f->width() > 0.5 * size.width &&
+          face_fill(*f, 0.04) <= max_face_fill_)
         faces.push_back(std::move(*f));
     };
     std::vector<Upright> uprights;
@@ -305,7 +311,7 @@ class LadderAxis : public Node {
   int min_points_ = 40;
   bool single_rails_ = false;
   double min_face_height_ = 0;
-  double short_face_weight_ = 0.3;
+  double short_face_weight_ = 0.3, max_face_fill_ = 1.0;
 };
 
 }  // namespace

@@ -107,6 +107,22 @@ std::optional<Upright> face_cluster(const PointCloud& cloud, const std::vector<i
   return measured(std::move(u), indices);
 }
 
+// The share of a cluster's rectangle (across x along its axes, in `cell_m`
+// cells) its points occupy: a ladder's face is mostly open between its
+// rails and rungs, the face of a box or a panel is not.
+inline double face_fill(const Upright& u, double cell_m) {
+  const int nx = std::max(1, static_cast<int>(std::ceil(u.width() / cell_m)));
+  const int ny = std::max(1, static_cast<int>(std::ceil(u.height() / cell_m)));
+  std::vector<char> occupied(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny), 0);
+  for (int i : u.indices) {
+    const Eigen::Vector3d d = u.cloud->points[i].cast<double>() - u.shape.centroid;
+    const int cx = static_cast<int>(std::floor((d.dot(u.across) - u.left) / cell_m));
+    const int cy = static_cast<int>(std::floor((d.dot(u.up) - u.bottom) / cell_m));
+    if (cx >= 0 && cx < nx && cy >= 0 && cy < ny) occupied[static_cast<std::size_t>(cy) * nx + cx] = 1;
+  }
+  return static_cast<double>(std::count(occupied.begin(), occupied.end(), 1)) / static_cast<double>(occupied.size());
+}
+
 Eigen::Matrix4d frame(const Eigen::Vector3d& x, const Eigen::Vector3d& up, const Eigen::Vector3d& origin) {
   Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
   T.block<3, 1>(0, 0) = x;

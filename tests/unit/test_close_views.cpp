@@ -262,3 +262,26 @@ TEST(LadderAxis, AShortViewOfALadderOnItsWallIsSplitFromIt) {
   EXPECT_GT(pose(0, 3), 0.7);
   EXPECT_LT(pose(0, 3), 0.8);
 }
+
+// A panel as wide and as tall as the ladder's band, seen face on: flat,
+// upright, but solid. With max_face_fill a short face must be mostly open.
+TEST(LadderAxis, ASolidPanelIsNoShortFace) {
+  const Model model = ladder_model();
+  PointCloud panel, band;
+  for (double y = -0.25; y <= 0.25; y += 0.01)
+    for (double z = -0.3; z < 0.3; z += 0.01) panel.points.emplace_back(0.7, y, z);
+  add_ladder_front(band, 0.7, -0.3, 0.3);
+  Params params;
+  params.set("tolerance_m", 0.08);
+  params.set("min_face_height_m", 0.35);
+  const auto found_with = [&](const PointCloud& cloud) {
+    return run("registration.ladder_axis", params,
+               {{"candidates", Value::of(cloud)}, {"model", Value::of(model)}, {"floor_z", Value::of(-1.2)}})
+        .at("found")
+        .get<bool>();
+  };
+  EXPECT_TRUE(found_with(panel));  // without the fill test a panel passes for a face
+  params.set("max_face_fill", 0.6);
+  EXPECT_FALSE(found_with(panel));
+  EXPECT_TRUE(found_with(band));
+}
