@@ -132,14 +132,17 @@ class RemoveRoundWalls : public Node {
     }
     // The tall columns in (x, y) cell order, so the seeded order below
     // depends on neither the table nor the hash map. A dense table when the
-    // cloud spans few enough cells (the search volume's 16 x 16 m is 100k),
-    // a hash map otherwise; each sums a column's points in cloud order.
+    // cloud spans few enough cells (the search volume's 16 x 16 m is 100k)
+    // for its points (a wide, sparse scan would zero a table far larger
+    // than itself), a hash map otherwise; each sums a column's points in
+    // cloud order.
     std::vector<std::pair<std::int64_t, Eigen::Vector2d>> tall;
     const auto keep = [&](std::int64_t key, const Column& c) {
       if (c.count && c.high - c.low >= min_height_) tall.emplace_back(key, Eigen::Vector2d(c.x / c.count, c.y / c.count));
     };
     const auto key_of = [](std::int64_t gx, std::int64_t gy) { return gx * 4000003 + gy; };
-    if (lo_x <= hi_x && static_cast<double>(hi_x - lo_x + 1) * static_cast<double>(hi_y - lo_y + 1) <= 4e6) {
+    const double span_cells = static_cast<double>(hi_x - lo_x + 1) * static_cast<double>(hi_y - lo_y + 1);
+    if (lo_x <= hi_x && span_cells <= 4e6 && span_cells <= 8.0 * static_cast<double>(cloud.size()) + 1e5) {
       const std::size_t ny = static_cast<std::size_t>(hi_y - lo_y + 1);
       std::vector<Column> table(static_cast<std::size_t>(hi_x - lo_x + 1) * ny);
       for (std::size_t i = 0; i < cloud.size(); ++i)

@@ -127,10 +127,11 @@ class LadderAxis : public Node {
     // change neither what is split nor its seeds.
     std::vector<Upright> faces;
     const auto keep_upright = [&](const PointCloud& source, std::vector<int> indices, std::vector<Upright>& into) {
-      if (auto u = upright_cluster(source, indices, max_lean_); u && u->height() >= min_height)
+      const PointShape shape = point_shape(source.points, indices);  // one covariance for both readings
+      if (auto u = upright_cluster(source, indices, max_lean_, &shape); u && u->height() >= min_height)
         return into.push_back(std::move(*u));
       if (min_face_height_ <= 0) return;
-      if (auto f = face_cluster(source, indices, max_lean_, max_face_thickness);
+      if (auto f = face_cluster(source, indices, shape, max_lean_, max_face_thickness);
           f && f->height() >= min_face_height_ && f->height() < min_height && f->width() > 0.5 * size.width &&
           face_fill(*f, 0.04) <= max_face_fill_)
         faces.push_back(std::move(*f));

@@ -74,10 +74,12 @@ Upright measured(Upright u, std::vector<int> indices) {
   return u;
 }
 
-std::optional<Upright> upright_cluster(const PointCloud& cloud, std::vector<int> indices, double max_lean) {
+// `shape`: the cluster's, when the caller has it already.
+std::optional<Upright> upright_cluster(const PointCloud& cloud, std::vector<int> indices, double max_lean,
+                                       const PointShape* shape = nullptr) {
   Upright u;
   u.cloud = &cloud;
-  u.shape = point_shape(cloud.points, indices);
+  u.shape = shape ? *shape : point_shape(cloud.points, indices);
   u.up = u.shape.axes.col(0);
   if (u.up.z() < 0) u.up = -u.up;
   if (std::acos(std::clamp(u.up.z(), -1.0, 1.0)) > max_lean) return std::nullopt;
@@ -90,11 +92,11 @@ std::optional<Upright> upright_cluster(const PointCloud& cloud, std::vector<int>
 // the rails. A ladder leans back but does not roll, so its rails are the
 // direction in its face nearest to up. Only flat clusters with an upright
 // face have one.
-std::optional<Upright> face_cluster(const PointCloud& cloud, const std::vector<int>& indices, double max_lean,
-                                    double max_thickness) {
+std::optional<Upright> face_cluster(const PointCloud& cloud, const std::vector<int>& indices, const PointShape& shape,
+                                    double max_lean, double max_thickness) {
   Upright u;
   u.cloud = &cloud;
-  u.shape = point_shape(cloud.points, indices);
+  u.shape = shape;
   const Eigen::Vector3d normal = u.shape.axes.col(2);
   if (std::abs(normal.z()) > std::sin(max_lean)) return std::nullopt;
   if (robust_thickness(cloud.points, indices, u.shape) > max_thickness) return std::nullopt;
