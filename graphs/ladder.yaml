@@ -56,7 +56,7 @@ nodes:
     params: {tolerance_m: 0.05, max_thickness_m: 0.10, min_extent_m: 0.3}
   - id: patches
     type: filters.remove_small_patches
-    params: {tolerance_m: 0.05, tolerance_per_m: 0.015, min_extent_m: 0.8, min_points: 20}
+    params: {tolerance_m: 0.05, tolerance_per_m: 0.015, min_extent_m: 0.8, min_points: 20, cut_min_extent_m: 0.4}
   - id: noise
     type: filters.remove_outliers
     params: {method: radius, radius_m: 0.08, min_neighbours: 3}
@@ -85,8 +85,9 @@ nodes:
     params: {radius_m: 0.03, viewpoint_m: [0, 0, 0]}
   - id: start
     type: geometry.select_pose
-  - id: floor                    # the plane removal's floor; when tracking skips it, the level frame's
+  - id: floor                    # the plane removal's floor; the level frame's when tracking skips the planes or they found none
     type: geometry.select_scalar
+    params: {skip_nan: true}
   - id: refine                   # a short view pins the lean poorly: under 5 deg it is taken as none (a fixed ladder)
     type: registration.icp_cloud
     params: {distances_m: "${refine_distances_m}", iterations: 5, max_source_points: 1000, upright_short_views_deg: 5}
@@ -112,9 +113,11 @@ edges:
   - planes.noise_sigma_m -> nonplanar.noise_sigma
   - nonplanar.out -> patches.in
   - patches.out -> noise.in
+  - scan.out -> patches.view
+  - level.sensor_from_level -> patches.sensor_from_level
   - noise.out -> hypotheses.candidates
   - model.model -> hypotheses.model
-  - planes.floor_z_m -> hypotheses.floor_z
+  - floor.value -> hypotheses.floor_z
   - planes.kept_planes -> planar_downsample.in
   - nonplanar.removed_points -> hypotheses.attached
   - planar_downsample.out -> hypotheses.planar

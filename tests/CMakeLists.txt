@@ -38,6 +38,7 @@ add_executable(ladderflow_tests
   unit/test_close_views.cpp
   unit/test_model_coverage.cpp
   unit/test_gravity_ties.cpp
+  unit/test_floor_and_view_edges.cpp
   unit/test_speed_plugins.cpp
   simulation/test_simulation.cpp
   simulation/test_sensor_attitudes.cpp

@@ -33,7 +33,8 @@ struct GravityEstimate {
   std::string source = "sensor z";                // floor | walls | sensor z
   double confidence = 0;                          // 0 to 1
   double floor_area_m2 = 0;
-  double floor_height_m = std::nan("");  // sensor above the floor, along `up`
+  double floor_height_m = std::nan("");  // sensor above the floor, along `up`; NaN when returns lie under the plane
+  std::size_t under_floor = 0;           // returns more than `under_floor_m` under the floor plane
   int planes = 0;
   double runner_up_deg = std::nan("");   // how far the best other direction was
 };
@@ -48,6 +49,7 @@ struct GravityOptions {
   std::size_t max_sample = 40000;         // points looked at before thinning (stride sample)
   std::uint64_t seed = 1;
   bool clutter_tie_break = false;         // a floor and a wall about as likely (within 2x): the one more stands on wins
+  double under_floor_m = 0.15;            // a floor has nothing under it: returns this far below make it a box top
 };
 
 namespace gravity_detail {
@@ -97,6 +99,16 @@ inline Plane refit(const std::vector<Eigen::Vector3f>& all, const Plane& plane, 
   return out;
 }
 
+// How many of `points` lie more than `depth` under `plane` (normal toward the sensor).
+inline std::size_t returns_under(const std::vector<Eigen::Vector3f>& points, const Plane& plane, double depth) {
+  std::size_t n = 0;
+  for (const auto& p : points) n += plane.normal.dot(p.cast<double>()) + plane.offset < -depth;
+  return n;
+}
+
+// Returns under a floor that do not make it a box top: noise, a drain, a few stray beams.
+inline std::size_t floor_tolerance(std::size_t points) { return std::max<std::size_t>(50, points / 100); }
+
 }  // namespace gravity_detail
 
 // `prior_up`: the sensor's +z when nothing is known, or against a given
@@ -107,6 +119,7 @@ inline GravityEstimate estimate_gravity(const std::vector<Eigen::Vector3f>& poin
   GravityEstimate out;
   out.up = prior_up.normalized();
   std::vector<Eigen::Vector3f> remaining = thinned(points, o);
+  const std::vector<Eigen::Vector3f> thin = remaining;
   const double cell_area = o.voxel_m * o.voxel_m;
   std::vector<Plane> planes;
   for (int k = 0; k < o.max_planes && remaining.size() >= 3; ++k) {
@@ -141,11 +154,19 @@ inline GravityEstimate estimate_gravity(const std::vector<Eigen::Vector3f>& poin
     const double a = angle(u, out.up) / (30 * M_PI / 180);
     return std::exp(-a * a);
   };
-  // Floor candidates: planes below the sensor, near enough the prior up.
+  // Floor candidates: planes below the sensor, near enough the prior up,
+  // with nothing under them. In a tower whose floor is out of view, a plane
+  // through both sides of the curved wall's band, or the drums' tops, has
+  // the wall's lower returns under it.
+  const std::size_t tolerated = floor_tolerance(thin.size());
+  std::vector<char> candidate(planes.size(), 0);
+  for (std::size_t i = 0; i < planes.size(); ++i)
+    candidate[i] = angle(planes[i].normal, out.up) <= o.max_tilt_rad && planes[i].offset >= 0.1 &&
+                   returns_under(thin, planes[i], o.under_floor_m) <= tolerated;
   int best = -1;
   double best_score = 0, runner_score = 0;
   for (std::size_t i = 0; i < planes.size(); ++i) {
-    if (angle(planes[i].normal, out.up) > o.max_tilt_rad || planes[i].offset < 0.1) continue;
+    if (!candidate[i]) continue;
     const double score = support(planes[i].normal) * prior(planes[i].normal);
     if (best >= 0 && angle(planes[i].normal, planes[best].normal) < 10 * M_PI / 180) {
       // The same direction: keep the larger plane (the floor, not a box top).
@@ -169,8 +190,7 @@ inline GravityEstimate estimate_gravity(const std::vector<Eigen::Vector3f>& poin
     int other = -1;
     double other_score = 0;
     for (std::size_t i = 0; i < planes.size(); ++i) {
-      if (angle(planes[i].normal, out.up) > o.max_tilt_rad || planes[i].offset < 0.1) continue;
-      if (angle(planes[i].normal, planes[best].normal) < 60 * M_PI / 180) continue;
+      if (!candidate[i] || angle(planes[i].normal, planes[best].normal) < 60 * M_PI / 180) continue;
       const double score = support(planes[i].normal) * prior(planes[i].normal);
       if (score > other_score) other = static_cast<int>(i), other_score = score;
     }
@@ -196,7 +216,11 @@ inline GravityEstimate estimate_gravity(const std::vector<Eigen::Vector3f>& poin
     out.up = floor.normal;
     out.source = "floor";
     out.floor_area_m2 = planes[best].area;
-    out.floor_height_m = floor.offset;
+    // Its direction is up whatever it is, but a horizontal plane with
+    // returns under it (the tops of drums and boxes in a tower whose floor
+    // is out of view) is not the floor a ladder stands on.
+    out.under_floor = returns_under(points, floor, o.under_floor_m);
+    out.floor_height_m = out.under_floor > floor_tolerance(points.size()) ? std::nan("") : floor.offset;
     out.confidence = std::min(1.0, planes[best].area / 2.0) * (1.0 - runner_score / best_score);
     return out;
   }

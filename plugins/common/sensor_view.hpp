@@ -103,8 +103,10 @@ class SensorView {
       });
       if (hidden) return Sight::Hidden;
     }
-    if (sampled) return Sight::Expected;
+    // Beyond the last line of the field of view nothing is seen, though
+    // that line passes within `lateral_m` (a rung just under it).
     if (e0 < lowest_ || e0 > highest_) return Sight::Unsampled;
+    if (sampled) return Sight::Expected;
     // Between two lines of the scan: returns a little above and a little below.
     const auto any_in_rows = [&](int from, int to) {
       bool any = false;

@@ -159,6 +159,17 @@ class RemovePlanes : public Node {
         if (std::isnan(floor_z) || z < floor_z) floor_z = z;
       }
     }
+    // A floor has nothing under it: the lowest large level plane with
+    // returns under it (a box top, drums in a tower whose floor is out of
+    // view) is not the floor a ladder stands on.
+    if (!std::isnan(floor_z)) {
+      std::size_t under = 0;
+      for (const auto& p : cloud.points) under += p.z() < floor_z - 0.15;
+      if (under > std::max<std::size_t>(50, cloud.size() / 100)) {
+        context.note(std::to_string(under) + " points lie under the lowest level plane: it is not the floor (floor height unknown)");
+        floor_z = std::numeric_limits<double>::quiet_NaN();
+      }
+    }
     std::vector<int> kept;
     for (std::size_t i = 0; i < cloud.size(); ++i)
       if (!removed[i]) kept.push_back(static_cast<int>(i));

@@ -11,7 +11,9 @@
 // sloped floor or an IMU a degree off must not put its foot in the air.
 // `json` says which was used and how sure it is (the result's `gravity`);
 // `floor_z_m` is the floor's height when gravity came from the floor (a
-// tracked scan needs nothing else of the planes).
+// tracked scan needs nothing else of the planes), and NaN when returns lie
+// under that plane: the tops of drums and boxes in a tower whose floor is
+// out of view give up, but a ladder does not stand on them.
 //
 //   - id: level
 //     type: geometry.gravity_frame
@@ -126,15 +128,19 @@ class GravityFrame : public Node {
     std::ostringstream json;
     json << "{\"source\": \"" << source << "\", \"direction_sensor\": " << vec(-estimate.up) << ", \"tilt_deg\": " << tilt
          << ", \"confidence\": " << estimate.confidence << ", \"planes\": " << estimate.planes;
-    if (estimate.source == "floor")
+    if (estimate.source == "floor" && std::isfinite(estimate.floor_height_m))
       json << ", \"floor_area_m2\": " << estimate.floor_area_m2 << ", \"sensor_above_floor_m\": " << estimate.floor_height_m;
+    else if (estimate.source == "floor")
+      json << ", \"floor_area_m2\": " << estimate.floor_area_m2 << ", \"returns_under_plane\": " << estimate.under_floor;
+    if (estimate.source == "floor" && !std::isfinite(estimate.floor_height_m))
+      context.note(std::to_string(estimate.under_floor) + " returns lie under the level plane: it is not the floor (floor height unknown)");
     json << "}";
     context.output("out", std::move(out));
     context.output("level_from_sensor", level);
     context.output("sensor_from_level", sensor);
     context.output("json", json.str());
     // The floor fitted to every point within 3 cm, level by construction: up is its normal.
-    context.output("floor_z_m", estimate.source == "floor" ? -estimate.floor_height_m : std::nan(""));
+    context.output("floor_z_m", estimate.source == "floor" ? -estimate.floor_height_m : std::nan(""));  // NaN stays NaN
   }
 
  private:

@@ -46,6 +46,7 @@ struct Judgement {
   std::size_t facing = 0, expected = 0, confirmed = 0, hidden = 0, unsampled = 0;
   std::size_t holes = 0, holes_filled = 0, holes_self_hidden = 0, holes_unseen = 0;
   std::size_t ends = 0, ends_filled = 0;
+  std::size_t ends_below = 0, ends_above = 0;  // of `ends`, those under the rails' feet and over their tops
   double coverage() const { return expected ? static_cast<double>(confirmed) / static_cast<double>(expected) : 0.0; }
   double occupancy(std::size_t min_holes) const {
     return holes >= min_holes ? static_cast<double>(holes_filled) / static_cast<double>(holes) : 0.0;
@@ -219,7 +220,7 @@ class ModelCoverage : public Node {
 
     if (found && shift_check_ && dims.pitch > 0) {
       const double fit = coverage - occupancy - j.end_fill(min_end_samples_);
-      double best_other = -1e9, closest = 1e9;
+      double best_other = -1e9;
       int best_k = 0;
       std::string fits = "\"fit\": " + fixed(fit);
       // The six other poses are judged at once, on the run's workers.
@@ -231,15 +232,34 @@ class ModelCoverage : public Node {
         others.push_back(side);
       }
       std::vector<double> other_fit(others.size());
+      std::vector<Judgement> other(others.size());
       parallel_tasks(others.size(), worker_threads(context), [&](std::size_t k) {
-        const Judgement s = judge(model, others[k], nearest, sight, holes, ends);
+        other[k] = judge(model, others[k], nearest, sight, holes, ends);
+        const Judgement& s = other[k];
         other_fit[k] = s.expected >= min_visible_ ? s.coverage() - s.occupancy(min_hole_samples_) - s.end_fill(min_end_samples_) : -1;
       });
+      const double floor_z = context.has_input("floor_z") ? context.input<double>("floor_z") : std::nan("");
+      const bool on_floor = std::isfinite(floor_z) && std::abs(pose(2, 3) - floor_z) < 0.05;
+      bool settled = true;  // every shift along the rails ruled out by what is in view
       for (int k : {-1, 1}) {
+        // Standing on a known floor, the ladder cannot go a pitch further
+        // down: its foot would be under the floor, where no beam reaches to
+        // say so (and a noisy floor's returns fill the samples under the
+        // rails' feet, which favours the shift down).
+        if (k < 0 && on_floor) {
+          fits += ", \"fit_down\": \"under the floor\"";
+          continue;
+        }
         const double f = other_fit[k < 0 ? 0 : 1];
         fits += std::string(", \"fit_") + (k < 0 ? "down" : "up") + "\": " + fixed(f);
         if (f > best_other) best_other = f, best_k = k;
-        closest = std::min(closest, std::abs(f - fit));
+        // The two poses differ only at the rails' ends: past this pose's
+        // end on that side, and past the other's end on the far side. A
+        // worse fit with neither in sight (cut off by the field of view)
+        // is noise, not the rails' end: it rules nothing out.
+        const Judgement& s = other[k < 0 ? 0 : 1];
+        const std::size_t telling = k < 0 ? j.ends_below + s.ends_above : j.ends_above + s.ends_below;
+        if (fit - f <= shift_margin_ || telling < min_end_samples_) settled = false;
       }
       // Across the rungs: sparse scan lines (a 32-ring lidar) confirm rungs
       // wherever the model slides along them; only the rails pin it, and a
@@ -250,8 +270,6 @@ class ModelCoverage : public Node {
         if (f > best_side) best_side = f, best_offset = offsets[k];
       }
       fits += ", \"fit_side\": " + fixed(best_side);
-      const double floor_z = context.has_input("floor_z") ? context.input<double>("floor_z") : std::nan("");
-      const bool on_floor = std::isfinite(floor_z) && std::abs(pose(2, 3) - floor_z) < 0.05;
       const std::string step = "\"step_m\": " + fixed(dims.pitch);
       if (best_side > fit + shift_margin_) {
         found = false;
@@ -263,12 +281,13 @@ class ModelCoverage : public Node {
         reason += "; the pose one rung pitch " + std::string(best_k < 0 ? "down" : "up") + " the rails fits better (" +
                   fixed(best_other, 2) + " against " + fixed(fit, 2) + "): the origin along the rails is wrong";
         origin = "{\"along_rails\": \"contradicted\", " + step + ", " + fits + "}";
-      } else if (closest <= shift_margin_) {
+      } else if (!settled) {
         const std::string from = on_floor ? "the floor: the ladder is taken to stand on it" : "the fit: nothing in view decides it";
         reason += "; origin along the rails ambiguous by " + fixed(dims.pitch, 2) + " m (neither end of the rails in view), taken from " + from;
         origin = "{\"along_rails\": \"ambiguous\", " + step + ", \"origin_from\": \"" + (on_floor ? "floor" : "fit") + "\", " + fits + "}";
       } else {
-        origin = "{\"along_rails\": \"decided\", \"decided_by\": \"the rails' ends in view\", " + step + ", " + fits + "}";
+        const char* by = on_floor ? "the floor below and the rails' ends in view above" : "the rails' ends in view";
+        origin = "{\"along_rails\": \"decided\", \"decided_by\": \"" + std::string(by) + "\", " + step + ", " + fits + "}";
       }
     }
     finish(found, found ? score : std::min(score, coverage), reason);
@@ -332,11 +351,14 @@ class ModelCoverage : public Node {
     j.holes = open.size();
     j.holes_filled = filled(nearest, open);
     // Past the rails' ends: the real rail seen there says the model ends short.
+    // (end_samples lists them below the feet and above the tops in turn.)
     std::vector<Eigen::Vector3f> beyond;
-    for (const auto& e : ends) {
-      const Eigen::Vector3f p = posed(e);
+    for (std::size_t k = 0; k < ends.size(); ++k) {
+      const Eigen::Vector3f p = posed(ends[k]);
       std::size_t ignored = 0;
-      if (in_sight(p, &ignored, &ignored)) beyond.push_back(p);
+      if (!in_sight(p, &ignored, &ignored)) continue;
+      beyond.push_back(p);
+      ++(k % 2 ? j.ends_above : j.ends_below);
     }
     j.ends = beyond.size();
     j.ends_filled = filled(nearest, beyond);
@@ -376,7 +398,8 @@ class ModelCoverage : public Node {
   }
 
 
-  // On both rails, on the face at `y`, from 8 cm (clear of the floor's returns) to one rung pitch past each end.
+  // On both rails, on the face at `y`, from 8 cm (clear of the floor's returns) to one rung pitch past each end;
+  // one below the feet, then one above the tops.
   std::vector<Eigen::Vector3f> end_samples(const LadderDimensions& d, double y) const {
     std::vector<Eigen::Vector3f> samples;
     if (d.pitch <= 0) return samples;

@@ -1,7 +1,8 @@
 // graphs/ladder.yaml on the scans a real robot makes: a tilted sensor (no
 // gravity given), a 360 deg lidar with the ladder behind it, a sensor
 // mounted upside down with gravity given, a ladder half behind a drum, and
-// tall fixed ladders seen close up, inside a round tower and on a flat wall. Poses are checked
+// tall fixed ladders seen close up, inside a round tower and on a flat wall
+// (cut short by the field of view; box tops taken for no floor). Poses are checked
 // against the simulator's truth; a wrong pose must never be reported found.
 #include <gtest/gtest.h>
 
@@ -186,4 +187,42 @@ TEST(LadderAttitude, AGravityThatIsNoDirectionIsAGraphError) {
   EXPECT_NE(result.output.find("node 'level': gravity must be auto or a direction [x, y, z] (not all zero), not '0,0,0'"),
             std::string::npos)
       << result.output;
+}
+
+// 0.9 m from a fixed ladder, a 45 deg lidar 0.55 m up sees 0.75 m of it:
+// shorter than any ladder, but cut by the field of view, so a candidate
+// still; the floor is in view and the foot stands on it.
+TEST(LadderAttitude, AFixedLadderCutShortByTheFieldOfViewIsFound) {
+  const Outcome o = run_on_scene(
+      "name: cut\nseed: 11\nsensor: {type: spinning_lidar, rings: 128, vertical_fov_deg: 45, columns: 2048, height_m: 0.55, yaw_deg: -150,"
+      " noise_sigma_m: 0.01}\nroom: {x_m: [-2.4, 1.9], y_m: [-2.5, 2.7], wall_height_m: 6.0}\nobjects:\n"
+      "  - {type: drum, center_m: [0.08, 1.9], radius_m: 0.3, height_m: 0.6}\n"
+      "  - {type: box, center_m: [0.77, -1.87, 0.52], size_m: [0.8, 0.97, 1.04], yaw_deg: 14}\n"
+      "ladders:\n  - {position_m: [0.0, -0.92], mounting: fixed, wall: flat, standoff_m: 0.19, yaw_deg: 22.5, wall_width_m: 2.8,"
+      " model: {height_m: 5.5}}\n",
+      "cut");
+  expect_right_pose(o, "cut by the field of view");
+  EXPECT_EQ(o.origin["fit_down"], "under the floor") << o.origin.dump();
+}
+
+// In a tower whose floor is out of view, the tops of boxes and drums are
+// level planes with the wall's lower returns under them: not the floor,
+// so the ladder is not stood on them (it was, 0.8 m up, reported found).
+TEST(LadderAttitude, BoxTopsInATowerAreNotItsFloor) {
+  const Outcome o = run_on_scene(
+      "name: tops\nseed: 12\nsensor: {type: spinning_lidar, rings: 128, vertical_fov_deg: 45, columns: 2048, height_m: 1.15, yaw_deg: 44,"
+      " noise_sigma_m: 0.006}\nroom: {shape: round, center_m: [-0.68, 0.73], radius_m: 2.07, height_m: 7.7}\nobjects:\n"
+      "  - {type: box, center_m: [-0.38, 1.67, 0.28], size_m: [0.86, 0.93, 0.57], yaw_deg: 17}\n"
+      "  - {type: drum, center_m: [-1.76, 0.88], radius_m: 0.34, height_m: 0.84}\n"
+      "  - {type: drum, center_m: [-1.49, 1.34], radius_m: 0.25, height_m: 0.77}\n"
+      "  - {type: box, center_m: [-0.02, 2.11, 0.25], size_m: [0.93, 0.49, 0.49], yaw_deg: 73}\n"
+      "ladders:\n  - {position_m: [0.34, -0.85], mounting: fixed, wall: round, standoff_m: 0.15, model: {height_m: 4.26}}\n",
+      "tops");
+  EXPECT_FALSE(o.gravity.contains("sensor_above_floor_m")) << o.gravity.dump();
+  if (o.found) {  // found, it must be right but for whole pitches, and say so
+    EXPECT_LT(o.error.rotation_deg, 5.0) << o.reason;
+    EXPECT_EQ(o.origin["along_rails"], "ambiguous") << o.origin.dump();
+    const double pitches = o.error.position_m / 0.3;
+    EXPECT_LT(std::abs(pitches - std::round(pitches)), 0.17) << o.reason;
+  }
 }

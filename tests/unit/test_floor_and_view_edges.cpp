@@ -1,0 +1,133 @@
+// What a floor is, and where the field of view ends: a horizontal plane
+// with returns under it is not the floor (geometry.gravity_frame,
+// filters.remove_planes), a known floor rules out the ladder a pitch
+// further down (verification.model_coverage), a cluster cut short by the
+// field of view is kept (filters.remove_small_patches), and nothing beyond
+// the last line of the scan is expected (SensorView).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <random>
+
+#include "../../plugins/common/sensor_view.hpp"
+#include "../support/ladder_fixtures.hpp"
+#include "../support/test_support.hpp"
+
+using namespace ladderflow;
+using test::run;
+
+namespace {
+
+// The band of a tower's wall that a 45 deg lidar sees from near its axis,
+// 1.15 m above a floor it cannot see (radius 2 m: about 0.7 m under the
+// sensor to 0.7 m over it), every 4 cm. Tilted 6 deg, so that its edges
+// are no level rings.
+void add_tower_band(PointCloud& cloud) {
+  for (double a = 0; a < 2 * M_PI; a += 0.02) {
+    const double tilt = 0.2 * std::cos(a);
+    for (double z = -0.7; z <= 0.7; z += 0.04) cloud.points.emplace_back(2.0 * std::cos(a), 2.0 * std::sin(a), z + tilt);
+  }
+}
+
+// A level square `side` wide at height z, every 2 cm: a box top, or a floor.
+void add_level_square(PointCloud& cloud, double cx, double cy, double side, double z) {
+  for (double x = -side / 2; x <= side / 2; x += 0.02)
+    for (double y = -side / 2; y <= side / 2; y += 0.02) cloud.points.emplace_back(cx + x, cy + y, z);
+}
+
+}  // namespace
+
+TEST(GravityFrame, ALevelPlaneWithReturnsUnderItIsNotTheFloor) {
+  PointCloud tower;
+  add_tower_band(tower);
+  add_level_square(tower, 0.8, 0.4, 1.2, -0.45);  // box tops 0.7 m above the unseen floor
+  add_level_square(tower, -0.7, -0.6, 1.0, -0.45);
+  Params params;
+  const auto out = run("geometry.gravity_frame", params, {{"in", Value::of(tower)}});
+  EXPECT_TRUE(std::isnan(out.at("floor_z_m").get<double>())) << out.at("floor_z_m").get<double>() << " " << out.at("json").get<std::string>();
+  const auto json = nlohmann::json::parse(out.at("json").get<std::string>());
+  EXPECT_FALSE(json.contains("sensor_above_floor_m")) << json.dump();
+
+  // The same with the floor in view: the floor, not the tops.
+  add_level_square(tower, 0.0, 0.0, 3.0, -1.15);
+  const auto with_floor = run("geometry.gravity_frame", params, {{"in", Value::of(tower)}});
+  EXPECT_NEAR(with_floor.at("floor_z_m").get<double>(), -1.15, 0.02) << with_floor.at("json").get<std::string>();
+}
+
+TEST(RemovePlanes, TheLowestLevelPlaneWithPointsUnderItIsNoFloor) {
+  PointCloud cloud;
+  add_level_square(cloud, 1.5, 0.0, 1.6, -0.4);  // 2.6 m^2: large
+  Params params;
+  params.set("min_area_m2", 1.5);
+  params.set("cell_m", 0.03);
+  EXPECT_NEAR(run("filters.remove_planes", params, {{"in", Value::of(cloud)}}).at("floor_z_m").get<double>(), -0.4, 0.01);
+  for (double y = -1.5; y <= 1.5; y += 0.03)  // a wall beside it, down to where the floor would be
+    for (double z = -1.2; z <= -0.5; z += 0.03) cloud.points.emplace_back(3.0, y, z);
+  EXPECT_TRUE(std::isnan(run("filters.remove_planes", params, {{"in", Value::of(cloud)}}).at("floor_z_m").get<double>()));
+}
+
+TEST(SelectScalar, SkipNanGivesANaNPreferredUpToTheFallback) {
+  Params params;
+  params.set("skip_nan", true);
+  const auto chosen = run("geometry.select_scalar", params, {{"fallback", Value::of(-1.5)}, {"preferred", Value::of(std::nan(""))}});
+  EXPECT_EQ(chosen.at("value").get<double>(), -1.5);
+  EXPECT_FALSE(chosen.at("used_preferred").get<bool>());
+  EXPECT_EQ(run("geometry.select_scalar", params, {{"fallback", Value::of(-1.5)}, {"preferred", Value::of(-0.9)}}).at("value").get<double>(), -0.9);
+  EXPECT_TRUE(std::isnan(run("geometry.select_scalar", params, {{"preferred", Value::of(std::nan(""))}}).at("value").get<double>()));
+}
+
+// A noisy floor under the rails' feet fills the samples below them, which
+// made the pose a pitch lower (its feet under the floor, hidden) fit
+// better. Standing on a known floor, that pose is not judged.
+TEST(ModelCoverage, AKnownFloorRulesOutTheShiftDown) {
+  const Model model = test::ladder_model();
+  const Eigen::Matrix4d pose = test::facing_pose(1.5, 0.0, 90, -1.2);
+  PointCloud scan = test::visible_scan(model, pose);
+  std::mt19937 rng(5);
+  std::normal_distribution<float> noise(0.f, 0.04f);
+  for (double x = 1.0; x <= 2.0; x += 0.02)
+    for (double y = -0.6; y <= 0.6; y += 0.02) scan.points.emplace_back(x, y, -1.2f + noise(rng));
+  Params params;
+  const auto out = run("verification.model_coverage", params,
+                       {{"model", Value::cloud_with_normals(model.cloud)}, {"scene", Value::of(scan)}, {"pose", Value::of(Pose{pose})},
+                        {"view", Value::of(scan)}, {"floor_z", Value::of(-1.2)}});
+  EXPECT_TRUE(out.at("found").get<bool>()) << out.at("reason").get<std::string>();
+  const auto origin = nlohmann::json::parse(out.at("origin").get<std::string>());
+  EXPECT_EQ(origin["fit_down"], "under the floor") << origin.dump();
+  EXPECT_EQ(origin["along_rails"], "decided") << origin.dump();
+  EXPECT_NE(origin["decided_by"].get<std::string>().find("the floor"), std::string::npos) << origin.dump();
+}
+
+// Two upright 0.6 m bands, one reaching the top of the sensor's view and
+// one in its middle: only the first is cut short by the field of view.
+TEST(RemoveSmallPatches, KeepsAShortClusterTheFieldOfViewCuts) {
+  PointCloud view, in;
+  for (double a = -M_PI; a < M_PI; a += 0.01)  // a 45 deg view of a 3 m room
+    for (double e = -22.5; e <= 22.5; e += 0.7)
+      view.points.emplace_back(3 * std::cos(a), 3 * std::sin(a), 3 * std::tan(e * M_PI / 180));
+  const double top = 1.0 * std::tan(22.5 * M_PI / 180);  // 0.41 m up at 1 m
+  for (double y = -0.25; y <= 0.25; y += 0.02)
+    for (double z = top - 0.6; z <= top + 0.001; z += 0.02) in.points.emplace_back(1.0, y, z), in.points.emplace_back(-1.0, y, z - top + 0.3);
+  view.points.insert(view.points.end(), in.points.begin(), in.points.end());
+  Params params;
+  params.set("min_extent_m", 0.8);
+  params.set("min_points", 20);
+  EXPECT_EQ(run("filters.remove_small_patches", params, {{"in", Value::of(in)}, {"view", Value::of(view)}}).at("out").get<PointCloud>().size(), 0u);
+  params.set("cut_min_extent_m", 0.4);
+  const auto kept = run("filters.remove_small_patches", params, {{"in", Value::of(in)}, {"view", Value::of(view)}}).at("out").get<PointCloud>();
+  ASSERT_EQ(kept.size(), in.size() / 2);
+  for (const auto& p : kept.points) EXPECT_GT(p.x(), 0.f);
+}
+
+TEST(SensorView, NothingBeyondTheLastLineOfTheFieldOfViewIsExpected) {
+  PointCloud scan;
+  for (double a = -M_PI; a < M_PI; a += 0.004)
+    for (double e = -22.5; e <= 22.5; e += 0.35) scan.points.emplace_back(2 * std::cos(a), 2 * std::sin(a), 2 * std::tan(e * M_PI / 180));
+  const SensorView view(scan.points, Eigen::Vector3f::Zero(), M_PI);
+  const float top = 2 * std::tan(22.5f * static_cast<float>(M_PI) / 180);
+  // 2 cm under the last line at 2 m: inside the view.
+  EXPECT_EQ(view.sight(Eigen::Vector3f(2, 0, top - 0.02f), 0.03, 0.25), SensorView::Sight::Expected);
+  // 2 cm over it: a beam passes within 3 cm, but none went there.
+  EXPECT_EQ(view.sight(Eigen::Vector3f(2, 0, top + 0.02f), 0.03, 0.25), SensorView::Sight::Unsampled);
+}
