@@ -47,7 +47,7 @@ nodes:
     params: {distance_m: 0.05, max_distance_m: 0.1, max_iterations: 200, seed: "${seed}"}
   - id: planes
     type: filters.remove_planes
-    params: {distance_m: 0.02, min_area_m2: 1.5, max_kept_planes: 3, max_fit_points: 4000, max_iterations: 150, cell_m: 0.03, noise_adaptive: true, ransac: own, seed: "${seed}"}
+    params: {distance_m: 0.02, min_area_m2: 1.5, max_kept_planes: 3, max_fit_points: 4000, max_iterations: 150, cell_m: 0.03, noise_adaptive: true, along_beams: true, ransac: own, seed: "${seed}"}
   - id: veil                     # the mixed pixels behind every depth edge, a sheet along the beams: a ladder
     type: filters.remove_veil_points  # before a wall would look as thick as the gap (they stay: they hold far ladders together)
     params: {radius_m: 0.08, max_cosine: 0.2}
@@ -90,7 +90,7 @@ nodes:
     params: {skip_nan: true}
   - id: refine                   # a short view pins the lean poorly: under 5 deg it is taken as none (a fixed ladder)
     type: registration.icp_cloud
-    params: {distances_m: "${refine_distances_m}", iterations: 5, max_source_points: 1000, upright_short_views_deg: 5}
+    params: {distances_m: "${refine_distances_m}", iterations: 5, max_source_points: 1000, upright_short_views_deg: 5, rung_phase_search: true}
   - id: describe                 # rungs, pitch, width, lean, foot, face normal: for the climbing planner
     type: geometry.ladder_description
   - id: verify

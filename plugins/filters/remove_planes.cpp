@@ -59,6 +59,10 @@ class RemovePlanes : public Node {
         .range(0, 1e9);
     c.boolean("noise_adaptive", false,
               "measure the range noise on the largest plane first and widen distance_m to 3 sigma when it is noisier");
+    c.boolean("along_beams", false,
+              "with noise_adaptive: the noise is along the beams (the sensor at the cloud's origin), so a point of a plane seen "
+              "face on may lie 3 sigma off it and one seen at a grazing angle far less; each point's distance is the larger "
+              "of distance_m and that");
     c.string("ransac", std::string("pcl"),
              "pcl (PCL's SACSegmentation) or own (a seeded RANSAC whose inlier count vectorises; same rule, several "
              "times faster on generic x86-64 builds of PCL)");
@@ -78,6 +82,7 @@ class RemovePlanes : public Node {
     max_iterations_ = p.integer("max_iterations");
     seed_ = static_cast<std::uint64_t>(p.integer("seed"));
     adaptive_ = p.boolean("noise_adaptive");
+    along_beams_ = p.boolean("along_beams");
     const std::string ransac = p.string("ransac");
     if (ransac != "pcl" && ransac != "own") throw std::invalid_argument("ransac must be pcl or own, not '" + ransac + "'");
     own_ransac_ = ransac == "own";
@@ -91,6 +96,7 @@ class RemovePlanes : public Node {
     double floor_z = std::numeric_limits<double>::quiet_NaN();
     std::int64_t kept_planes = 0;
     double sigma = std::numeric_limits<double>::quiet_NaN();
+    double beam_sigma = 0;  // along_beams: the range noise along the beams
     double distance = distance_;
     // Points of `indices` within `d` of a plane.
     const auto within = [&](const Eigen::Vector4d& plane, const std::vector<int>& indices, std::size_t count, double d) {
@@ -108,13 +114,27 @@ class RemovePlanes : public Node {
       const auto plane = fit_plane(cloud, order, n, 0.08, seed_);
       const std::vector<int> inliers = plane ? within(*plane, order, n, 0.08) : std::vector<int>();
       if (inliers.size() >= 100) {
-        std::vector<double> d;
-        for (int i : inliers) d.push_back(std::abs(plane->head<3>().dot(cloud.points[i].cast<double>()) + (*plane)[3]));
+        std::vector<double> d, along;
+        for (int i : inliers) {
+          const Eigen::Vector3d p = cloud.points[i].cast<double>();
+          const double off = std::abs(plane->head<3>().dot(p) + (*plane)[3]);
+          d.push_back(off);
+          // Along the beam, the noise is off / cos(incidence); grazing points say little of it.
+          const double cosine = std::abs(plane->head<3>().dot(p)) / std::max(1e-9, p.norm());
+          if (cosine > 0.3) along.push_back(off / cosine);
+        }
         std::nth_element(d.begin(), d.begin() + static_cast<long>(d.size() / 2), d.end());
         sigma = d[d.size() / 2] / 0.674;
         distance = std::max(distance_, 3.0 * sigma);
-        char line[120];
-        std::snprintf(line, sizeof(line), "range noise %.1f mm: plane distance %.1f mm", 1000 * sigma, 1000 * distance);
+        char line[160];
+        if (along_beams_ && along.size() >= 100) {
+          std::nth_element(along.begin(), along.begin() + static_cast<long>(along.size() / 2), along.end());
+          beam_sigma = along[along.size() / 2] / 0.674;
+          std::snprintf(line, sizeof(line), "range noise %.1f mm (%.1f mm along the beams): plane distance %.1f mm, up to %.1f mm face on",
+                        1000 * sigma, 1000 * beam_sigma, 1000 * distance, 1000 * std::max(distance, 3 * beam_sigma));
+        } else {
+          std::snprintf(line, sizeof(line), "range noise %.1f mm: plane distance %.1f mm", 1000 * sigma, 1000 * distance);
+        }
         context.note(line);
       }
     }
@@ -136,7 +156,7 @@ class RemovePlanes : public Node {
         if (!removed[order[k]] && !set_aside[order[k]]) sample.push_back(order[k]);
       const auto plane = fit_plane(cloud, sample, fit_count, distance, seed_ + 2 + static_cast<std::uint64_t>(fit));
       if (!plane) break;
-      const std::vector<int> inliers = remaining_within(cloud, *plane, removed, set_aside, distance, threads);
+      const std::vector<int> inliers = remaining_within(cloud, *plane, removed, set_aside, distance, 3 * beam_sigma, threads);
       if (static_cast<std::int64_t>(inliers.size()) < min_inliers_) break;
       left -= inliers.size();
       const Eigen::Vector3d normal = plane->head<3>();
@@ -227,14 +247,19 @@ class RemovePlanes : public Node {
   // The remaining points within `distance` of the plane, in index order,
   // tested on the run's workers (each part in order, parts in order).
   static std::vector<int> remaining_within(const PointCloud& cloud, const Eigen::Vector4d& plane, const std::vector<char>& removed,
-                                           const std::vector<char>& set_aside, double distance, int threads) {
+                                           const std::vector<char>& set_aside, double distance, double face_on_distance,
+                                           int threads) {
     const std::size_t n = cloud.size();
     const std::size_t parts = static_cast<std::size_t>(std::max(1, threads));
     std::vector<std::vector<int>> found(parts);
     parallel_tasks(parts, threads, [&](std::size_t part) {
-      for (std::size_t i = n * part / parts; i < n * (part + 1) / parts; ++i)
-        if (!removed[i] && !set_aside[i] && std::abs(plane.head<3>().dot(cloud.points[i].cast<double>()) + plane[3]) <= distance)
+      for (std::size_t i = n * part / parts; i < n * (part + 1) / parts; ++i) {
+        if (removed[i] || set_aside[i]) continue;
+        const Eigen::Vector3d p = cloud.points[i].cast<double>();
+        const double off = std::abs(plane.head<3>().dot(p) + plane[3]);
+        if (off <= distance || (face_on_distance > distance && off * p.norm() <= face_on_distance * std::abs(plane.head<3>().dot(p))))
           found[part].push_back(static_cast<int>(i));
+      }
     });
     std::vector<int> inliers = std::move(found[0]);
     for (std::size_t part = 1; part < parts; ++part) inliers.insert(inliers.end(), found[part].begin(), found[part].end());
@@ -328,7 +353,7 @@ class RemovePlanes : public Node {
   double distance_ = 0.02, min_area_ = 1.5, min_dense_area_ = 0.3, min_fill_ = 0.5, cell_ = 0.02;
   std::int64_t min_inliers_ = 200, max_planes_ = 12, max_kept_ = 4, max_iterations_ = 500;
   std::uint64_t seed_ = 1;
-  bool adaptive_ = false, own_ransac_ = false;
+  bool adaptive_ = false, along_beams_ = false, own_ransac_ = false;
   std::size_t max_fit_points_ = 0;
 };
 

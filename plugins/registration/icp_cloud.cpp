@@ -16,6 +16,7 @@
 #include <cstdio>
 
 #include "../common/depth_buffer.hpp"
+#include "../common/ladder_dimensions.hpp"
 #include "../common/pcl_conversions.hpp"
 #include "../common/pcl_quiet.hpp"
 #include "batch_correspondences.hpp"
@@ -62,6 +63,9 @@ class IcpCloud : public Node {
         .range(0, 90)
         .with_unit("deg");
     c.real("short_view_m", 1.2, "see upright_short_views_deg").range(0, 100).with_unit("m");
+    c.boolean("rung_phase_search", false,
+              "with no floor known, first slide the start along its rails (2 cm steps, within half a rung pitch) to where "
+              "the most model points find the scene: ICP's correspondences are shorter than the gap between rungs");
     return c;
   }
 
@@ -76,6 +80,7 @@ class IcpCloud : public Node {
     symmetric_ = p.boolean("symmetric");
     upright_within_ = p.real("upright_short_views_deg") * M_PI / 180.0;
     short_view_ = p.real("short_view_m");
+    rung_phase_ = p.boolean("rung_phase_search");
   }
 
   void process(ProcessContext& context) override {
@@ -125,6 +130,10 @@ class IcpCloud : public Node {
       for (float d : target_index->squared(seen)) inliers += d <= distance * distance;
       return static_cast<double>(inliers) / static_cast<double>(seen.size());
     };
+    const double floor_z = context.has_input("floor_z") ? context.input<double>("floor_z") : std::nan("");
+    Eigen::Matrix4d start = initial;
+    if (rung_phase_ && !std::isfinite(floor_z) && target->size() >= 10) start = in_rung_phase(initial, model, inlier_share, context);
+    pose = start;
     if (target->size() >= 10) {
       for (double distance : distances_) {
         // ICP finds the correction D with pose <- D * pose.
@@ -156,14 +165,13 @@ class IcpCloud : public Node {
       // Where the points do not pin every direction (a ladder seen edge on
       // shows a rail's side, which says little of its yaw), ICP can slide
       // to a pose the scan supports less than the one it started from.
-      if (keep_better_ && inlier_share(initial, distances_.back()) > inlier_share(pose, distances_.back())) {
+      if (keep_better_ && inlier_share(start, distances_.back()) > inlier_share(pose, distances_.back())) {
         context.note("refinement fitted fewer points than its start: start kept");
-        pose = initial;
+        pose = start;
       }
     }
     if (upright_within_ > 0 && target->size() >= 10) upright_short_view(pose, source_at(pose), *target_index, context);
     if (snap_ && context.has_input("floor_z")) {
-      const double floor_z = context.input<double>("floor_z");
       const Eigen::Vector3d up = pose.block<3, 1>(0, 2);
       if (std::isfinite(floor_z) && std::abs(up.z()) > 0.5)
         pose.block<3, 1>(0, 3) += ((floor_z - pose(2, 3)) / up.z()) * up;
@@ -178,6 +186,35 @@ class IcpCloud : public Node {
   }
 
  private:
+  // See rung_phase_search. A hypothesis with no floor under it has its
+  // foot wherever its cluster ended, so its rungs may lie anywhere
+  // between the scan's; the rails fit at every phase, the rungs at one.
+  template <class Share>
+  Eigen::Matrix4d in_rung_phase(const Eigen::Matrix4d& pose, const PointCloud& model, const Share& inlier_share,
+                                ProcessContext& context) const {
+    const double pitch = ladder_dimensions(model.points).pitch;
+    if (!(pitch > 0.04)) return pose;
+    // The finest distance: a rung 4 cm off still counts within the coarser ones.
+    const double distance = distances_.back();
+    const double step = 0.02;
+    const int steps = static_cast<int>(std::floor(0.5 * pitch / step));
+    Eigen::Matrix4d best = pose;
+    double best_share = inlier_share(pose, distance), best_shift = 0;
+    for (int j = 1; j <= 2 * steps; ++j) {  // nearest first: a tie keeps the smaller slide
+      const int k = j % 2 ? (j + 1) / 2 : -j / 2;
+      Eigen::Matrix4d T = pose;
+      T.topRightCorner<3, 1>() += (k * step) * pose.block<3, 1>(0, 2);
+      const double share = inlier_share(T, distance);
+      if (share > best_share + 1e-9) best_share = share, best = T, best_shift = k * step;
+    }
+    if (best_shift != 0) {
+      char line[120];
+      std::snprintf(line, sizeof(line), "no floor known: start slid %.0f cm along its rails into the rungs' phase", 100 * best_shift);
+      context.note(line);
+    }
+    return best;
+  }
+
   // See upright_short_views_deg.
   void upright_short_view(Eigen::Matrix4d& pose, const pcl::PointCloud<pcl::PointNormal>::Ptr& source,
                           const NearestDistances<pcl::PointNormal>& target_index, ProcessContext& context) const {
@@ -212,6 +249,7 @@ class IcpCloud : public Node {
   bool keep_better_ = true, symmetric_ = false;
   float min_facing_cosine_ = 0.05f;
   double upright_within_ = 0, short_view_ = 1.2;
+  bool rung_phase_ = false;
 };
 
 }  // namespace

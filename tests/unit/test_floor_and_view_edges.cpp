@@ -131,3 +131,54 @@ TEST(SensorView, NothingBeyondTheLastLineOfTheFieldOfViewIsExpected) {
   // 2 cm over it: a beam passes within 3 cm, but none went there.
   EXPECT_EQ(view.sight(Eigen::Vector3f(2, 0, top + 0.02f), 0.03, 0.25), SensorView::Sight::Unsampled);
 }
+
+// Range noise lies along the beams: under a sensor 1.2 m up the floor is
+// seen face on and its returns spread 3 sigma off the plane, far off they
+// graze it and spread little, and one plane distance fits neither. Left
+// near a ladder's foot, they made its cluster a floor patch.
+TEST(RemovePlanes, AlongTheBeamsRemovesTheFloorUnderTheSensor) {
+  PointCloud cloud;
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, 0.03);
+  for (double r = 0.3; r < 6.0; r += 0.03)
+    for (double a = 0; a < 2 * M_PI; a += 0.03 / r) {
+      const Eigen::Vector3d on_floor(r * std::cos(a), r * std::sin(a), -1.2);
+      cloud.points.push_back((on_floor * (1 + noise(rng) / on_floor.norm())).cast<float>());
+    }
+  const auto left_near = [&](bool along_beams) {
+    Params params;
+    params.set("noise_adaptive", true);
+    params.set("along_beams", along_beams);
+    params.set("seed", std::int64_t{4});
+    std::size_t near = 0;
+    for (const auto& p : run("filters.remove_planes", params, {{"in", Value::of(cloud)}}).at("out").get<PointCloud>().points)
+      near += std::hypot(p.x(), p.y()) < 1.0;
+    return near;
+  };
+  std::size_t under = 0;
+  for (const auto& p : cloud.points) under += std::hypot(p.x(), p.y()) < 1.0;
+  EXPECT_GT(left_near(false), under / 20) << "of " << under;  // one distance leaves the near floor's spread
+  EXPECT_LT(left_near(true), under / 200) << "of " << under;
+}
+
+// A band of a tall ladder in view, no floor known, the start 12 cm up its
+// rails: the rails fit at every height, so ICP alone keeps the rungs 12 cm
+// off (its correspondences are shorter than the gap); the rung phase
+// search slides it into place first.
+TEST(IcpCloud, WithNoFloorTheRungPhaseSearchPutsTheRungsInPlace) {
+  const Model model = test::ladder_model(20000);
+  const Eigen::Matrix4d truth = test::facing_pose(1.0, 0.0, 90, -1.2);
+  const PointCloud band = test::visible_scan(model, truth, -0.4, 0.5, true);
+  ASSERT_GT(band.size(), 200u);
+  Eigen::Matrix4d start = truth;
+  start(2, 3) += 0.12;
+  const auto height_error = [&](bool search) {
+    Params params;
+    params.set("rung_phase_search", search);
+    const auto out = run("registration.icp_cloud", params,
+                         {{"model", Value::of(model.cloud)}, {"scene", Value::of(band)}, {"initial", Value::of(Pose{start})}});
+    return std::abs(out.at("pose").get<Pose>().matrix(2, 3) - truth(2, 3));
+  };
+  EXPECT_GT(height_error(false), 0.05);
+  EXPECT_LT(height_error(true), 0.01);
+}
