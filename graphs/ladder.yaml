@@ -65,7 +65,7 @@ nodes:
     params: {leaf_m: 0.04}
   - id: hypotheses               # whole ladders, rail pairs, lone rails (edge on), short faces (close up); verification judges them
     type: registration.ladder_axis
-    params: {tolerance_m: 0.12, tolerance_per_m: 0.02, min_points: 20, max_lean_deg: 30, single_rails: true, min_face_height_m: 0.35, max_face_fill: 0.6}
+    params: {tolerance_m: 0.12, tolerance_per_m: 0.02, min_points: 20, max_lean_deg: 30, single_rails: true, min_face_height_m: 0.35, max_face_fill: 0.6, level_rungs: true}
 
   # --- pass 2: fine, in a box at the rough pose ---
   - id: roi

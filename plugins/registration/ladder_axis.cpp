@@ -24,6 +24,10 @@
 //     a box's face is solid), is taken as its face, the rails the
 //     direction in it nearest to up; its score is weighed down by
 //     `short_face_weight`, so a whole ladder in view wins. Off by default.
+// With `level_rungs`, every hypothesis keeps its face but turns in it until
+// its rungs are level: a standing ladder leans back, never sideways, and a
+// band cut from it by a tilted sensor's field of view is a slanted
+// parallelogram whose long axis is not the rails'.
 // The origin is put where the rail axis meets the floor, which settles the
 // one-rung-pitch sliding ambiguity key-point matching leaves open; a cluster
 // whose foot is hidden behind clutter still stands on the floor, but one
@@ -85,6 +89,7 @@ class LadderAxis : public Node {
     c.real("max_overreach_m", 0.6, "standing on the floor, a cluster may reach at most this far above the model's top").range(0, 100).with_unit("m");
     c.real("max_rail_angle_deg", 10, "largest angle between the two rails of a pair").range(0, 90).with_unit("deg");
     c.boolean("single_rails", false, "also make a hypothesis from each lone rail-thin upright cluster (ladders seen edge on)");
+    c.boolean("level_rungs", false, "turn each hypothesis in its face plane until its rungs are level (a ladder leans back, not sideways)");
     c.real("min_face_height_m", 0, "a flat, upright cluster too short for the above but at least this tall is still taken as a ladder's "
            "face, its rails the direction in it nearest to up (a fixed ladder seen from under 1 m, where the field of view "
            "cuts it short); 0: off").range(0, 100).with_unit("m");
@@ -106,6 +111,7 @@ class LadderAxis : public Node {
     max_overreach_ = p.real("max_overreach_m");
     max_rail_angle_ = p.real("max_rail_angle_deg") * M_PI / 180.0;
     single_rails_ = p.boolean("single_rails");
+    level_rungs_ = p.boolean("level_rungs");
     min_face_height_ = p.real("min_face_height_m");
     short_face_weight_ = p.real("short_face_weight");
     max_face_fill_ = p.real("max_face_fill");
@@ -212,8 +218,19 @@ class LadderAxis : public Node {
     // `axis_point` is on the ladder's middle line; the points seen reach
     // from `low` to `high` along `up` from it.
     const char* best_kind = "none";
-    const auto consider = [&](const char* kind, Eigen::Vector3d x, const Eigen::Vector3d& up, const Eigen::Vector3d& axis_point,
+    const auto consider = [&](const char* kind, Eigen::Vector3d x, Eigen::Vector3d up, const Eigen::Vector3d& axis_point,
                               double low, double high, double shape_score) {
+      if (level_rungs_) {
+        // The face's normal stays; x becomes the level direction in the face, up the one square to it.
+        const Eigen::Vector3d normal = up.cross(x).normalized();
+        Eigen::Vector3d level = normal.cross(Eigen::Vector3d::UnitZ());
+        if (level.norm() > 0.1) {
+          level.normalize();
+          if (level.dot(x) < 0) level = -level;
+          const Eigen::Vector3d turned_up = level.cross(normal);
+          if (turned_up.z() > 0) x = level, up = turned_up;
+        }
+      }
       double foot = low;
       if (std::isfinite(floor_z)) {
         foot = (floor_z - axis_point.z()) / up.z();
@@ -310,7 +327,7 @@ class LadderAxis : public Node {
   double max_lean_ = 0.5, width_tolerance_ = 0.35, min_height_fraction_ = 0.3, min_height_m_ = 1.0;
   double max_overreach_ = 0.6, max_rail_angle_ = 0.17;
   int min_points_ = 40;
-  bool single_rails_ = false;
+  bool single_rails_ = false, level_rungs_ = false;
   double min_face_height_ = 0;
   double short_face_weight_ = 0.3, max_face_fill_ = 1.0;
 };

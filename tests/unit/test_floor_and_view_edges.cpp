@@ -2,8 +2,11 @@
 // with returns under it is not the floor (geometry.gravity_frame,
 // filters.remove_planes), a known floor rules out the ladder a pitch
 // further down (verification.model_coverage), a cluster cut short by the
-// field of view is kept (filters.remove_small_patches), and nothing beyond
-// the last line of the scan is expected (SensorView).
+// field of view is kept (filters.remove_small_patches), nothing beyond
+// the last line of the scan is expected (SensorView), the floor's noise
+// lies along the beams (remove_planes along_beams), and what ICP and the
+// hypotheses need when no floor is known or the view is slanted
+// (icp_cloud rung_phase_search, ladder_axis level_rungs).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -181,4 +184,31 @@ TEST(IcpCloud, WithNoFloorTheRungPhaseSearchPutsTheRungsInPlace) {
   };
   EXPECT_GT(height_error(false), 0.05);
   EXPECT_LT(height_error(true), 0.01);
+}
+
+// A sensor rolled 40 deg cuts a slanted 1.3 m band out of a fixed ladder: its
+// long axis is several degrees off the rails. With level_rungs the
+// hypothesis keeps the band's face but turns in it until the rungs are
+// level, as on every standing ladder.
+TEST(LadderAxis, LevelRungsTurnsASlantedBandUpright) {
+  const Model model = test::ladder_model();
+  const Eigen::Matrix4d truth = test::facing_pose(0.8, 0.0, 90, -1.2);
+  PointCloud band;
+  for (const auto& p : test::visible_scan(model, truth).points) {
+    const double slant = p.z() - std::tan(40 * M_PI / 180) * p.y();  // the field of view's edges, tilted 40 deg
+    if (slant > -1.0 && slant < 0.3) band.points.push_back(p);
+  }
+  ASSERT_GT(band.size(), 200u);
+  std::map<std::string, Value> inputs{{"candidates", Value::of(band)}, {"model", Value::of(model)}, {"floor_z", Value::of(-1.2)}};
+  const auto rails_off_deg = [&](bool level) {
+    Params params;
+    params.set("tolerance_m", 0.08);
+    params.set("min_face_height_m", 0.35);
+    params.set("level_rungs", level);
+    const auto out = run("registration.ladder_axis", params, inputs);
+    EXPECT_TRUE(out.at("found").get<bool>());
+    return std::acos(std::clamp(out.at("pose").get<Pose>().matrix(2, 2), -1.0, 1.0)) * 180 / M_PI;
+  };
+  EXPECT_GT(rails_off_deg(false), 5.0);
+  EXPECT_LT(rails_off_deg(true), 1.0);
 }
