@@ -90,7 +90,7 @@ nodes:
     params: {skip_nan: true}
   - id: refine                   # a short view pins the lean poorly: under 5 deg it is taken as none (a fixed ladder)
     type: registration.icp_cloud
-    params: {distances_m: "${refine_distances_m}", iterations: 5, max_source_points: 1000, upright_short_views_deg: 5, rung_phase_search: true}
+    params: {distances_m: "${refine_distances_m}", iterations: 5, max_source_points: 1000, upright_short_views_deg: 5, rung_phase_search: true, level_rungs: true}
   - id: describe                 # rungs, pitch, width, lean, foot, face normal: for the climbing planner
     type: geometry.ladder_description
   - id: verify

@@ -63,6 +63,9 @@ class IcpCloud : public Node {
         .range(0, 90)
         .with_unit("deg");
     c.real("short_view_m", 1.2, "see upright_short_views_deg").range(0, 100).with_unit("m");
+    c.boolean("level_rungs", false,
+              "turn the result about its face's normal until its rungs are level in the cloud frame (a level frame: a "
+              "standing ladder leans back, never sideways; a noisy partial view lets ICP roll it)");
     c.boolean("rung_phase_search", false,
               "with no floor known, first slide the start along its rails (2 cm steps, within half a rung pitch) to where "
               "the most model points find the scene: ICP's correspondences are shorter than the gap between rungs");
@@ -81,6 +84,7 @@ class IcpCloud : public Node {
     upright_within_ = p.real("upright_short_views_deg") * M_PI / 180.0;
     short_view_ = p.real("short_view_m");
     rung_phase_ = p.boolean("rung_phase_search");
+    level_rungs_ = p.boolean("level_rungs");
   }
 
   void process(ProcessContext& context) override {
@@ -171,6 +175,7 @@ class IcpCloud : public Node {
       }
     }
     if (upright_within_ > 0 && target->size() >= 10) upright_short_view(pose, source_at(pose), *target_index, context);
+    if (level_rungs_ && target->size() >= 10) level_the_rungs(pose, source_at(pose), *target_index, context);
     if (snap_ && context.has_input("floor_z")) {
       const Eigen::Vector3d up = pose.block<3, 1>(0, 2);
       if (std::isfinite(floor_z) && std::abs(up.z()) > 0.5)
@@ -215,6 +220,39 @@ class IcpCloud : public Node {
     return best;
   }
 
+  // See level_rungs: turned about its face's normal, through the matched
+  // points' centre (what the scan pins stays where it is).
+  void level_the_rungs(Eigen::Matrix4d& pose, const pcl::PointCloud<pcl::PointNormal>::Ptr& source,
+                       const NearestDistances<pcl::PointNormal>& target_index, ProcessContext& context) const {
+    const Eigen::Vector3d normal = pose.block<3, 1>(0, 1), x = pose.block<3, 1>(0, 0);
+    Eigen::Vector3d level = normal.cross(Eigen::Vector3d::UnitZ());
+    if (level.norm() < 0.1) return;  // the face lies flat: no rungs to level
+    level.normalize();
+    if (level.dot(x) < 0) level = -level;
+    const Eigen::Vector3d up = level.cross(normal);
+    if (up.z() <= 0) return;
+    const double tilt = std::asin(std::clamp(x.z(), -1.0, 1.0));
+    if (std::abs(tilt) < 1e-6) return;
+    const std::vector<float> squared = target_index.squared(*source);
+    const double reach = distances_.back();
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    std::size_t matched = 0;
+    for (std::size_t i = 0; i < source->size(); ++i)
+      if (squared[i] <= reach * reach) centre += Eigen::Vector3d((*source)[i].x, (*source)[i].y, (*source)[i].z), ++matched;
+    if (matched < 10) return;
+    centre /= static_cast<double>(matched);
+    Eigen::Matrix3d turned;
+    turned << level, normal, up;
+    const Eigen::Matrix3d turn = turned * pose.topLeftCorner<3, 3>().transpose();
+    pose.topLeftCorner<3, 3>() = turned;
+    pose.block<3, 1>(0, 3) = centre + turn * (pose.block<3, 1>(0, 3) - centre);
+    if (std::abs(tilt) > 0.5 * M_PI / 180) {
+      char line[120];
+      std::snprintf(line, sizeof(line), "rungs %.1f deg off level: turned level in the face", tilt * 180 / M_PI);
+      context.note(line);
+    }
+  }
+
   // See upright_short_views_deg.
   void upright_short_view(Eigen::Matrix4d& pose, const pcl::PointCloud<pcl::PointNormal>::Ptr& source,
                           const NearestDistances<pcl::PointNormal>& target_index, ProcessContext& context) const {
@@ -249,7 +287,7 @@ class IcpCloud : public Node {
   bool keep_better_ = true, symmetric_ = false;
   float min_facing_cosine_ = 0.05f;
   double upright_within_ = 0, short_view_ = 1.2;
-  bool rung_phase_ = false;
+  bool rung_phase_ = false, level_rungs_ = false;
 };
 
 }  // namespace

@@ -212,3 +212,26 @@ TEST(LadderAxis, LevelRungsTurnsASlantedBandUpright) {
   EXPECT_GT(rails_off_deg(false), 5.0);
   EXPECT_LT(rails_off_deg(true), 1.0);
 }
+
+// Refined on points that show it rolled 3 deg (a noisy partial view lets
+// ICP roll a ladder so), the result is turned level in its face with
+// level_rungs, about the points it matched: a standing ladder does not
+// lean sideways.
+TEST(IcpCloud, LevelRungsTurnsARolledResultLevel) {
+  const Model model = test::ladder_model(20000);
+  Eigen::Matrix4d rolled = test::facing_pose(1.2, 0.0, 90, -1.2);
+  rolled.topLeftCorner<3, 3>() = Eigen::AngleAxisd(3 * M_PI / 180, rolled.block<3, 1>(0, 1)).toRotationMatrix() * rolled.topLeftCorner<3, 3>();
+  const PointCloud scan = test::visible_scan(model, rolled, -1.3, 0.6, true);
+  const auto rungs_off_deg = [&](bool level) {
+    Params params;
+    params.set("level_rungs", level);
+    const auto out = run("registration.icp_cloud", params,
+                         {{"model", Value::of(model.cloud)}, {"scene", Value::of(scan)}, {"initial", Value::of(Pose{rolled})}});
+    const Eigen::Matrix4d pose = out.at("pose").get<Pose>().matrix;
+    const double face = pose.block<3, 1>(0, 1).dot(rolled.block<3, 1>(0, 1));
+    EXPECT_NEAR(face, 1.0, 1e-6);  // the face stays
+    return std::abs(std::asin(pose(2, 0))) * 180 / M_PI;
+  };
+  EXPECT_NEAR(rungs_off_deg(false), 3.0, 0.3);
+  EXPECT_LT(rungs_off_deg(true), 0.01);
+}
