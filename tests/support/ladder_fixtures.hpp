@@ -48,4 +48,13 @@ inline Eigen::Matrix4d facing_pose(double x, double y, double yaw_deg, double fl
   return T;
 }
 
+// verification.model_coverage, default parameters, on `scan` as both the
+// scene and the view, with the floor at `floor_z`.
+inline std::map<std::string, Value> verify_on_floor(const Model& model, const PointCloud& scan, const Eigen::Matrix4d& pose,
+                                                    double floor_z) {
+  return run("verification.model_coverage", Params{},
+             {{"model", Value::cloud_with_normals(model.cloud)}, {"scene", Value::of(scan)}, {"pose", Value::of(Pose{pose})},
+              {"view", Value::of(scan)}, {"floor_z", Value::of(floor_z)}});
+}
+
 }  // namespace ladderflow::test

@@ -91,10 +91,7 @@ TEST(ModelCoverage, AKnownFloorRulesOutTheShiftDown) {
   std::normal_distribution<float> noise(0.f, 0.04f);
   for (double x = 1.0; x <= 2.0; x += 0.02)
     for (double y = -0.6; y <= 0.6; y += 0.02) scan.points.emplace_back(x, y, -1.2f + noise(rng));
-  Params params;
-  const auto out = run("verification.model_coverage", params,
-                       {{"model", Value::cloud_with_normals(model.cloud)}, {"scene", Value::of(scan)}, {"pose", Value::of(Pose{pose})},
-                        {"view", Value::of(scan)}, {"floor_z", Value::of(-1.2)}});
+  const auto out = test::verify_on_floor(model, scan, pose, -1.2);
   EXPECT_TRUE(out.at("found").get<bool>()) << out.at("reason").get<std::string>();
   const auto origin = nlohmann::json::parse(out.at("origin").get<std::string>());
   EXPECT_EQ(origin["fit_down"], "under the floor") << origin.dump();

@@ -125,10 +125,7 @@ TEST(ModelCoverage, SaysTheOriginIsAmbiguousWhenNeitherEndIsInView) {
   PointCloud scan;
   for (const auto& p : visible_scan(model, pose).points)
     if (p.z() > -0.6 && p.z() < 0.9) scan.points.push_back(p);  // the rails' ends out of the field of view
-  Params params;
-  const auto out = run("verification.model_coverage", params,
-                       {{"model", Value::cloud_with_normals(model.cloud)}, {"scene", Value::of(scan)}, {"pose", Value::of(Pose{pose})},
-                        {"view", Value::of(scan)}, {"floor_z", Value::of(-1.2)}});
+  const auto out = test::verify_on_floor(model, scan, pose, -1.2);
   EXPECT_TRUE(out.at("found").get<bool>()) << out.at("reason").get<std::string>();
   const auto origin = nlohmann::json::parse(out.at("origin").get<std::string>());
   EXPECT_EQ(origin["along_rails"], "ambiguous") << origin.dump();
