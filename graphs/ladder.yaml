@@ -5,12 +5,14 @@
 #   Pass 1 (rough): the paper's candidate extraction (a round room's wall,
 #     planes, drums, patches and noise removed), then registration.ladder_axis:
 #     a pose from each upright cluster shaped like a ladder, a pair of rails,
-#     (edge on) one rail or (close up) a short band of its face, standing on
-#     the floor.
+#     (edge on) one rail or (close up) a short band of its face (a cluster
+#     the field of view cuts short is kept), standing on the floor, its
+#     rungs level (a ladder leans back, never sideways).
 #   Pass 2 (fine): a feedback edge places a box at the rough pose; the
 #     visible side of the model is fitted to the points inside it by
-#     point-to-plane ICP, snapped to the floor, and verified: `found` is
-#     false when the scan does not confirm enough of the model.
+#     point-to-plane ICP (first slid into the rungs' phase when no floor
+#     is known), snapped to the floor, and verified:
+#     `found` is false when the scan does not confirm enough of the model.
 # The rough branch does not depend on the feedback, so pass 2 reuses it.
 graph: ladder
 doc: Rough ladder hypotheses from cluster shape under gravity and floor priors, fine point-to-plane ICP, verification.
@@ -45,7 +47,7 @@ nodes:
   - id: round_wall             # inside a tower or a tank: no plane takes a curved wall without the ladder in front of it
     type: filters.remove_round_walls
     params: {distance_m: 0.05, max_distance_m: 0.1, max_iterations: 200, seed: "${seed}"}
-  - id: planes
+  - id: planes                   # the noise lies along the beams: a floor seen face on under the sensor spreads most
     type: filters.remove_planes
     params: {distance_m: 0.02, min_area_m2: 1.5, max_kept_planes: 3, max_fit_points: 4000, max_iterations: 150, cell_m: 0.03, noise_adaptive: true, along_beams: true, ransac: own, seed: "${seed}"}
   - id: veil                     # the mixed pixels behind every depth edge, a sheet along the beams: a ladder
@@ -90,7 +92,7 @@ nodes:
     params: {skip_nan: true}
   - id: refine                   # a short view pins the lean poorly: under 5 deg it is taken as none (a fixed ladder)
     type: registration.icp_cloud
-    params: {distances_m: "${refine_distances_m}", iterations: 5, max_source_points: 1000, upright_short_views_deg: 5, rung_phase_search: true, level_rungs: true}
+    params: {distances_m: "${refine_distances_m}", iterations: 5, max_source_points: 1000, upright_short_views_deg: 5, rung_phase_search: true}
   - id: describe                 # rungs, pitch, width, lean, foot, face normal: for the climbing planner
     type: geometry.ladder_description
   - id: verify
