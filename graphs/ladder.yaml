@@ -11,7 +11,8 @@
 #   Pass 2 (fine): a feedback edge places a box at the rough pose; the
 #     visible side of the model is fitted to the points inside it by
 #     point-to-plane ICP (first slid into the rungs' phase when no floor
-#     is known), snapped to the floor, and verified:
+#     is known), turned parallel to a wall behind it, snapped to the floor,
+#     and verified:
 #     `found` is false when the scan does not confirm enough of the model.
 # The rough branch does not depend on the feedback, so pass 2 reuses it.
 graph: ladder
@@ -92,7 +93,7 @@ nodes:
     params: {skip_nan: true}
   - id: refine                   # a short view pins the lean poorly: under 5 deg it is taken as none (a fixed ladder)
     type: registration.icp_cloud
-    params: {distances_m: "${refine_distances_m}", iterations: 5, max_source_points: 1000, upright_short_views_deg: 5, rung_phase_search: true}
+    params: {distances_m: "${refine_distances_m}", iterations: 5, max_source_points: 1000, upright_short_views_deg: 5, rung_phase_search: true, wall_yaw: true}
   - id: describe                 # rungs, pitch, width, lean, foot, face normal: for the climbing planner
     type: geometry.ladder_description
   - id: verify

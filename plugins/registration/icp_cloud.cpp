@@ -12,6 +12,7 @@
 #include <pcl/registration/icp.h>
 #include <pcl/search/kdtree.h>
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cstdio>
 
@@ -66,6 +67,9 @@ class IcpCloud : public Node {
     c.boolean("level_rungs", false,
               "turn the result about its face's normal until its rungs are level in the cloud frame (a level frame: a "
               "standing ladder leans back, never sideways; a noisy partial view lets ICP roll it)");
+    c.boolean("wall_yaw", false,
+              "when a flat upright wall shows 8 to 40 cm behind the result's face, turn it about the vertical until its face "
+              "is parallel to the wall (a fixed ladder's brackets hold it so; a noisy short view leaves its yaw loose)");
     c.boolean("rung_phase_search", false,
               "with no floor known, first slide the start along its rails (2 cm steps, within half a rung pitch) to where "
               "the most model points find the scene: ICP's correspondences are shorter than the gap between rungs");
@@ -85,6 +89,7 @@ class IcpCloud : public Node {
     short_view_ = p.real("short_view_m");
     rung_phase_ = p.boolean("rung_phase_search");
     level_rungs_ = p.boolean("level_rungs");
+    wall_yaw_ = p.boolean("wall_yaw");
   }
 
   void process(ProcessContext& context) override {
@@ -176,6 +181,7 @@ class IcpCloud : public Node {
     }
     if (upright_within_ > 0 && target->size() >= 10) upright_short_view(pose, source_at(pose), *target_index, context);
     if (level_rungs_ && target->size() >= 10) level_the_rungs(pose, source_at(pose), *target_index, context);
+    if (wall_yaw_ && target->size() >= 10) face_the_wall(pose, scene, source_at(pose), *target_index, context);
     if (snap_ && context.has_input("floor_z")) {
       const Eigen::Vector3d up = pose.block<3, 1>(0, 2);
       if (std::isfinite(floor_z) && std::abs(up.z()) > 0.5)
@@ -233,14 +239,8 @@ class IcpCloud : public Node {
     if (up.z() <= 0) return;
     const double tilt = std::asin(std::clamp(x.z(), -1.0, 1.0));
     if (std::abs(tilt) < 1e-6) return;
-    const std::vector<float> squared = target_index.squared(*source);
-    const double reach = distances_.back();
-    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-    std::size_t matched = 0;
-    for (std::size_t i = 0; i < source->size(); ++i)
-      if (squared[i] <= reach * reach) centre += Eigen::Vector3d((*source)[i].x, (*source)[i].y, (*source)[i].z), ++matched;
-    if (matched < 10) return;
-    centre /= static_cast<double>(matched);
+    Eigen::Vector3d centre;
+    if (matched_centre(source, target_index, centre) < 10) return;
     Eigen::Matrix3d turned;
     turned << level, normal, up;
     const Eigen::Matrix3d turn = turned * pose.topLeftCorner<3, 3>().transpose();
@@ -251,6 +251,62 @@ class IcpCloud : public Node {
       std::snprintf(line, sizeof(line), "rungs %.1f deg off level: turned level in the face", tilt * 180 / M_PI);
       context.note(line);
     }
+  }
+
+  // The centre of the model points with a scene point within the last
+  // correspondence distance, and how many there are.
+  std::size_t matched_centre(const pcl::PointCloud<pcl::PointNormal>::Ptr& source, const NearestDistances<pcl::PointNormal>& target_index,
+                             Eigen::Vector3d& centre) const {
+    const std::vector<float> squared = target_index.squared(*source);
+    const double reach = distances_.back();
+    centre.setZero();
+    std::size_t matched = 0;
+    for (std::size_t i = 0; i < source->size(); ++i)
+      if (squared[i] <= reach * reach) centre += Eigen::Vector3d((*source)[i].x, (*source)[i].y, (*source)[i].z), ++matched;
+    if (matched) centre /= static_cast<double>(matched);
+    return matched;
+  }
+
+  // See wall_yaw: the scene points 8 to 40 cm behind the face, across the
+  // rails' span and 20 cm more each side, are the wall when they are many,
+  // flat and upright; the pose turns about the vertical through the points
+  // it matched until its face is parallel to them.
+  void face_the_wall(Eigen::Matrix4d& pose, const PointCloud& scene, const pcl::PointCloud<pcl::PointNormal>::Ptr& source,
+                     const NearestDistances<pcl::PointNormal>& target_index, ProcessContext& context) const {
+    const Eigen::Matrix3d R = pose.topLeftCorner<3, 3>();
+    const Eigen::Vector3d origin = pose.topRightCorner<3, 1>();
+    double half_width = 0;
+    for (const auto& p : source->points) half_width = std::max(half_width, std::abs((R.transpose() * (p.getVector3fMap().cast<double>() - origin)).x()));
+    std::vector<Eigen::Vector3d> wall;
+    for (const auto& p : scene.points) {
+      const Eigen::Vector3d q = R.transpose() * (p.cast<double>() - origin);
+      if (q.y() < -0.40 || q.y() > -0.08 || std::abs(q.x()) > half_width + 0.2) continue;
+      wall.push_back(p.cast<double>());
+    }
+    if (wall.size() < 50) return;
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const auto& p : wall) mean += p;
+    mean /= static_cast<double>(wall.size());
+    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+    for (const auto& p : wall) covariance += (p - mean) * (p - mean).transpose();
+    covariance /= static_cast<double>(wall.size());
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+    Eigen::Vector3d normal = solver.eigenvectors().col(0);
+    if (std::sqrt(std::max(0.0, solver.eigenvalues()(0))) > 0.05) return;  // not flat (a noisy wall spreads 3 cm): no wall
+    if (std::abs(normal.z()) > std::sin(10 * M_PI / 180)) return;                        // not upright
+    const Eigen::Vector2d face(R(0, 1), R(1, 1)), facing(normal.x(), normal.y());
+    if (face.norm() < 0.5) return;
+    const double turn = std::atan2(face.x() * facing.y() - face.y() * facing.x(), face.dot(facing));
+    const double angle = std::abs(turn) > M_PI / 2 ? (turn > 0 ? turn - M_PI : turn + M_PI) : turn;  // the wall's normal either way
+    if (std::abs(angle) > 12 * M_PI / 180 || std::abs(angle) < 1e-6) return;
+    Eigen::Vector3d centre;
+    if (matched_centre(source, target_index, centre) < 10) return;
+    const Eigen::Matrix3d about_up = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    pose.topLeftCorner<3, 3>() = about_up * R;
+    pose.block<3, 1>(0, 3) = centre + about_up * (origin - centre);
+    char line[120];
+    std::snprintf(line, sizeof(line), "a wall %zu points strong behind it: turned %.1f deg to face out of it", wall.size(), angle * 180 / M_PI);
+    context.note(line);
   }
 
   // See upright_short_views_deg.
@@ -287,7 +343,7 @@ class IcpCloud : public Node {
   bool keep_better_ = true, symmetric_ = false;
   float min_facing_cosine_ = 0.05f;
   double upright_within_ = 0, short_view_ = 1.2;
-  bool rung_phase_ = false, level_rungs_ = false;
+  bool rung_phase_ = false, level_rungs_ = false, wall_yaw_ = false;
 };
 
 }  // namespace

@@ -232,3 +232,37 @@ TEST(IcpCloud, LevelRungsTurnsARolledResultLevel) {
   EXPECT_NEAR(rungs_off_deg(false), 3.0, 0.3);
   EXPECT_LT(rungs_off_deg(true), 0.01);
 }
+
+// A ladder whose points show it turned 6 deg from the wall 20 cm behind it
+// (a noisy short view leaves the yaw loose): with wall_yaw the result
+// turns about the vertical until its face is parallel to the wall; with
+// no wall in the scan nothing moves.
+TEST(IcpCloud, WallYawTurnsTheFaceParallelToTheWallBehindIt) {
+  const Model model = test::ladder_model(20000);
+  const Eigen::Matrix4d upright = test::facing_pose(1.2, 0.0, 90, -1.2);
+  Eigen::Matrix4d turned = upright;
+  turned.topLeftCorner<3, 3>() = Eigen::AngleAxisd(6 * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix() * upright.topLeftCorner<3, 3>();
+  PointCloud scan = test::visible_scan(model, turned, -1.2, 0.6, true);
+  const std::size_t ladder_points = scan.size();
+  const Eigen::Vector3d wall_normal = upright.block<3, 1>(0, 1);  // the face's, toward the sensor
+  for (double a = -0.6; a <= 0.6; a += 0.02)
+    for (double z = -1.2; z <= 0.6; z += 0.02) {
+      const Eigen::Vector3d p = upright.topRightCorner<3, 1>() - 0.22 * wall_normal + a * upright.block<3, 1>(0, 0) + Eigen::Vector3d(0, 0, z + 1.2);
+      scan.points.push_back(p.cast<float>());
+      scan.normals.push_back(wall_normal.cast<float>());
+    }
+  const auto off_the_wall_deg = [&](const PointCloud& cloud, bool wall_yaw) {
+    Params params;
+    params.set("wall_yaw", wall_yaw);
+    const auto out = run("registration.icp_cloud", params,
+                         {{"model", Value::of(model.cloud)}, {"scene", Value::of(cloud)}, {"initial", Value::of(Pose{turned})}});
+    const double c = out.at("pose").get<Pose>().matrix.block<3, 1>(0, 1).dot(wall_normal);
+    return std::acos(std::clamp(c, -1.0, 1.0)) * 180 / M_PI;
+  };
+  EXPECT_NEAR(off_the_wall_deg(scan, false), 6.0, 0.5);
+  EXPECT_LT(off_the_wall_deg(scan, true), 0.5);
+  PointCloud no_wall = scan;
+  no_wall.points.resize(ladder_points);
+  no_wall.normals.resize(ladder_points);
+  EXPECT_NEAR(off_the_wall_deg(no_wall, true), 6.0, 0.5);
+}
