@@ -36,37 +36,11 @@
 #include "../common/points_within.hpp"
 #include "../common/sensor_view.hpp"
 #include "../common/visible_model.hpp"
+#include "along_rails.hpp"
 #include "ladderflow/plugin.hpp"
 
 namespace ladderflow {
 namespace {
-
-// What the scan shows of one posed model.
-struct Judgement {
-  std::size_t facing = 0, expected = 0, confirmed = 0, hidden = 0, unsampled = 0;
-  std::size_t holes = 0, holes_filled = 0, holes_self_hidden = 0, holes_unseen = 0;
-  std::size_t ends = 0, ends_filled = 0;
-  std::size_t ends_below = 0, ends_above = 0;  // of `ends`, those under the rails' feet and over their tops
-  double coverage() const { return expected ? static_cast<double>(confirmed) / static_cast<double>(expected) : 0.0; }
-  double occupancy(std::size_t min_holes) const {
-    return holes >= min_holes ? static_cast<double>(holes_filled) / static_cast<double>(holes) : 0.0;
-  }
-  double end_fill(std::size_t min_ends) const {
-    return ends >= min_ends ? static_cast<double>(ends_filled) / static_cast<double>(ends) : 0.0;
-  }
-};
-
-Eigen::Matrix4d shifted(const Eigen::Matrix4d& pose, double along_z) {
-  Eigen::Matrix4d out = pose;
-  out.topRightCorner<3, 1>() += along_z * pose.block<3, 1>(0, 2);
-  return out;
-}
-
-std::string fixed(double v, int digits = 3) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.*f", digits, v);
-  return text;
-}
 
 class ModelCoverage : public Node {
  public:
@@ -220,13 +194,9 @@ class ModelCoverage : public Node {
 
     if (found && shift_check_ && dims.pitch > 0) {
       const double fit = coverage - occupancy - j.end_fill(min_end_samples_);
-      double best_other = -1e9;
-      int best_k = 0;
-      std::string fits = "\"fit\": " + fixed(fit);
       // The six other poses are judged at once, on the run's workers.
-      const double offsets[] = {-0.10, -0.05, 0.05, 0.10};
       std::vector<Eigen::Matrix4d> others{shifted(pose, -dims.pitch), shifted(pose, dims.pitch)};
-      for (double dx : offsets) {
+      for (double dx : kSideOffsets) {
         Eigen::Matrix4d side = pose;
         side.topRightCorner<3, 1>() += dx * pose.block<3, 1>(0, 0);
         others.push_back(side);
@@ -240,55 +210,12 @@ class ModelCoverage : public Node {
       });
       const double floor_z = context.has_input("floor_z") ? context.input<double>("floor_z") : std::nan("");
       const bool on_floor = std::isfinite(floor_z) && std::abs(pose(2, 3) - floor_z) < 0.05;
-      bool settled = true;  // every shift along the rails ruled out by what is in view
-      for (int k : {-1, 1}) {
-        // Standing on a known floor, the ladder cannot go a pitch further
-        // down: its foot would be under the floor, where no beam reaches to
-        // say so (and a noisy floor's returns fill the samples under the
-        // rails' feet, which favours the shift down).
-        if (k < 0 && on_floor) {
-          fits += ", \"fit_down\": \"under the floor\"";
-          continue;
-        }
-        const double f = other_fit[k < 0 ? 0 : 1];
-        fits += std::string(", \"fit_") + (k < 0 ? "down" : "up") + "\": " + fixed(f);
-        if (f > best_other) best_other = f, best_k = k;
-        // The two poses differ only at the rails' ends: past this pose's
-        // end on that side, and past the other's end on the far side. A
-        // worse fit with neither in sight (cut off by the field of view)
-        // is noise, not the rails' end: it rules nothing out.
-        const Judgement& s = other[k < 0 ? 0 : 1];
-        const std::size_t telling = k < 0 ? j.ends_below + s.ends_above : j.ends_above + s.ends_below;
-        if (fit - f <= shift_margin_ || telling < min_end_samples_) settled = false;
-      }
-      // Across the rungs: sparse scan lines (a 32-ring lidar) confirm rungs
-      // wherever the model slides along them; only the rails pin it, and a
-      // pose that fits better a few centimetres to the side is not settled.
-      double best_side = -1e9, best_offset = 0;
-      for (std::size_t k = 0; k < 4; ++k) {
-        const double f = other_fit[2 + k];
-        if (f > best_side) best_side = f, best_offset = offsets[k];
-      }
-      fits += ", \"fit_side\": " + fixed(best_side);
-      const std::string step = "\"step_m\": " + fixed(dims.pitch);
-      if (best_side > fit + shift_margin_) {
-        found = false;
-        reason += "; the pose " + fixed(100 * std::abs(best_offset), 0) + " cm to the side fits better (" + fixed(best_side, 2) +
-                  " against " + fixed(fit, 2) + "): the fit across the rungs is not settled";
-        origin = "{\"along_rails\": \"not judged\", " + step + ", " + fits + "}";
-      } else if (best_other > fit + shift_margin_) {
-        found = false;
-        reason += "; the pose one rung pitch " + std::string(best_k < 0 ? "down" : "up") + " the rails fits better (" +
-                  fixed(best_other, 2) + " against " + fixed(fit, 2) + "): the origin along the rails is wrong";
-        origin = "{\"along_rails\": \"contradicted\", " + step + ", " + fits + "}";
-      } else if (!settled) {
-        const std::string from = on_floor ? "the floor: the ladder is taken to stand on it" : "the fit: nothing in view decides it";
-        reason += "; origin along the rails ambiguous by " + fixed(dims.pitch, 2) + " m (neither end of the rails in view), taken from " + from;
-        origin = "{\"along_rails\": \"ambiguous\", " + step + ", \"origin_from\": \"" + (on_floor ? "floor" : "fit") + "\", " + fits + "}";
-      } else {
-        const char* by = on_floor ? "the floor below and the rails' ends in view above" : "the rails' ends in view";
-        origin = "{\"along_rails\": \"decided\", \"decided_by\": \"" + std::string(by) + "\", " + step + ", " + fits + "}";
-      }
+      const ShiftVerdict verdict = judge_shifts({fit, &j, &other[0], &other[1], other_fit[0], other_fit[1],
+                                                 {other_fit[2], other_fit[3], other_fit[4], other_fit[5]}, on_floor, dims.pitch,
+                                                 shift_margin_, min_end_samples_});
+      if (verdict.refused) found = false;
+      reason += verdict.reason;
+      origin = verdict.origin;
     }
     finish(found, found ? score : std::min(score, coverage), reason);
   }
