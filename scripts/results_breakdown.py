@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Breaks down one graph's runs from `ladderflow eval --output FILE.json`
-by how the ladder is seen, by distance, and its position error by range
+by how the ladder is seen, by distance, by how many of the scan's points
+lie on it, and its position error by range
 noise and distance, with the signed error along the line of sight; then
 by the sensor's tilt, the sensor type and the ladder's mounting. Used for
 docs/results.md:
@@ -61,7 +62,7 @@ def main():
     which = int(sys.argv[3]) if len(sys.argv) > 3 else 0
     data = json.load(open(result))
     graph = data['graphs'][which] if 'graphs' in data else data
-    view, dist, errors = {}, {}, []
+    view, dist, errors, seen = {}, {}, [], {}
     by_tilt, by_sensor, by_mounting = {}, {}, {}
     for run in graph['runs']:
         truth = json.load(open(os.path.join(scenes, run['name'] + '.truth.json')))
@@ -94,7 +95,10 @@ def main():
         angle = 360 - angle if angle > 180 else angle
         angle = 180 - angle if angle > 90 else angle
         v, d = min(5, int(angle // 15)), min(4, int(ladder['distance_m'] - 1)) if ladder['distance_m'] >= 1 else -1
-        for table, key in ((view, v), (dist, d)):
+        # The scan's points on the ladder (the truth's points_on_ladder): too few, and nothing can find it.
+        points = ladder.get('points_on_ladder')
+        s = 'unknown' if points is None else ('under 300' if points < 300 else '300 or more')
+        for table, key in ((view, v), (dist, d), (seen, s)):
             table.setdefault(key, [0, 0])
             table[key][0] += 1
             table[key][1] += bool(run['success'])
@@ -109,6 +113,9 @@ def main():
     print('\n| distance | scenes | found |\n|---|---|---|')
     for k in sorted(dist):
         print('| %d-%d m | %d | %d |' % (k + 1, k + 2, dist[k][0], dist[k][1]))
+    print('\n| points on the ladder | scenes | found |\n|---|---|---|')
+    for k in sorted(seen):
+        print('| %s | %d | %d |' % (k, seen[k][0], seen[k][1]))
     print('\nmedian position error (mm) of the found ladders:')
     for lo, hi in ((0, 10), (10, 20), (20, 31)):
         print('  range noise %2d-%2d mm: %.1f' % (lo, hi, median([e for e, n, _, _ in errors if lo <= n < hi])))

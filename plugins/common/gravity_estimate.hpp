@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "plane_ransac.hpp"
+#include "under_floor.hpp"
 
 namespace ladderflow {
 
@@ -49,7 +50,7 @@ struct GravityOptions {
   std::size_t max_sample = 40000;         // points looked at before thinning (stride sample)
   std::uint64_t seed = 1;
   bool clutter_tie_break = false;         // a floor and a wall about as likely (within 2x): the one more stands on wins
-  double under_floor_m = 0.15;            // a floor has nothing under it: returns this far below make it a box top
+  double under_floor_m = kUnderFloorDepthM;  // a floor has nothing under it: returns this far below make it a box top
 };
 
 namespace gravity_detail {
@@ -98,16 +99,6 @@ inline Plane refit(const std::vector<Eigen::Vector3f>& all, const Plane& plane, 
   out.offset = -n.dot(centroid);
   return out;
 }
-
-// How many of `points` lie more than `depth` under `plane` (normal toward the sensor).
-inline std::size_t returns_under(const std::vector<Eigen::Vector3f>& points, const Plane& plane, double depth) {
-  std::size_t n = 0;
-  for (const auto& p : points) n += plane.normal.dot(p.cast<double>()) + plane.offset < -depth;
-  return n;
-}
-
-// Returns under a floor that do not make it a box top: noise, a drain, a few stray beams.
-inline std::size_t floor_tolerance(std::size_t points) { return std::max<std::size_t>(50, points / 100); }
 
 }  // namespace gravity_detail
 
@@ -158,11 +149,10 @@ inline GravityEstimate estimate_gravity(const std::vector<Eigen::Vector3f>& poin
   // with nothing under them. In a tower whose floor is out of view, a plane
   // through both sides of the curved wall's band, or the drums' tops, has
   // the wall's lower returns under it.
-  const std::size_t tolerated = floor_tolerance(thin.size());
   std::vector<char> candidate(planes.size(), 0);
   for (std::size_t i = 0; i < planes.size(); ++i)
     candidate[i] = angle(planes[i].normal, out.up) <= o.max_tilt_rad && planes[i].offset >= 0.1 &&
-                   returns_under(thin, planes[i], o.under_floor_m) <= tolerated;
+                   could_be_floor(returns_under(thin, planes[i].normal, planes[i].offset, o.under_floor_m), thin.size());
   int best = -1;
   double best_score = 0, runner_score = 0;
   for (std::size_t i = 0; i < planes.size(); ++i) {
@@ -219,8 +209,8 @@ inline GravityEstimate estimate_gravity(const std::vector<Eigen::Vector3f>& poin
     // Its direction is up whatever it is, but a horizontal plane with
     // returns under it (the tops of drums and boxes in a tower whose floor
     // is out of view) is not the floor a ladder stands on.
-    out.under_floor = returns_under(points, floor, o.under_floor_m);
-    out.floor_height_m = out.under_floor > floor_tolerance(points.size()) ? std::nan("") : floor.offset;
+    out.under_floor = returns_under(points, floor.normal, floor.offset, o.under_floor_m);
+    out.floor_height_m = could_be_floor(out.under_floor, points.size()) ? floor.offset : std::nan("");
     out.confidence = std::min(1.0, planes[best].area / 2.0) * (1.0 - runner_score / best_score);
     return out;
   }

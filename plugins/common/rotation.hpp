@@ -18,4 +18,20 @@ inline Eigen::Matrix3d rotation_from_rpy_deg(const std::vector<double>& rpy_deg)
       .toRotationMatrix();
 }
 
+// A ladder's axes (x along the rungs, y out of its face, z up its rails)
+// turned about the face's normal `y` until x is level (square to the
+// frame's z), x keeping its side: a standing ladder leans back, never
+// sideways. Nothing when the face lies near flat or the turn would put the
+// rails down.
+inline bool level_rungs(const Eigen::Vector3d& x, const Eigen::Vector3d& y, Eigen::Matrix3d& axes) {
+  Eigen::Vector3d level = y.cross(Eigen::Vector3d::UnitZ());
+  if (level.norm() <= 0.1) return false;
+  level.normalize();
+  if (level.dot(x) < 0) level = -level;
+  const Eigen::Vector3d up = level.cross(y);
+  if (up.z() <= 0) return false;
+  axes << level, y, up;
+  return true;
+}
+
 }  // namespace ladderflow

@@ -27,6 +27,7 @@
 #include "../common/pcl_conversions.hpp"
 #include "../common/plane_ransac.hpp"
 #include "../common/seeded_order.hpp"
+#include "../common/under_floor.hpp"
 #include "ladderflow/plugin.hpp"
 
 namespace ladderflow {
@@ -183,9 +184,8 @@ class RemovePlanes : public Node {
     // returns under it (a box top, drums in a tower whose floor is out of
     // view) is not the floor a ladder stands on.
     if (!std::isnan(floor_z)) {
-      std::size_t under = 0;
-      for (const auto& p : cloud.points) under += p.z() < floor_z - 0.15;
-      if (under > std::max<std::size_t>(50, cloud.size() / 100)) {
+      const std::size_t under = returns_under(cloud.points, Eigen::Vector3d::UnitZ(), -floor_z);
+      if (!could_be_floor(under, cloud.size())) {
         context.note(std::to_string(under) + " points lie under the lowest level plane: it is not the floor (floor height unknown)");
         floor_z = std::numeric_limits<double>::quiet_NaN();
       }

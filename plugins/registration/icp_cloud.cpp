@@ -12,7 +12,6 @@
 #include <pcl/registration/icp.h>
 #include <pcl/search/kdtree.h>
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cstdio>
 
@@ -20,6 +19,8 @@
 #include "../common/ladder_dimensions.hpp"
 #include "../common/pcl_conversions.hpp"
 #include "../common/pcl_quiet.hpp"
+#include "../common/point_shape.hpp"
+#include "../common/rotation.hpp"
 #include "batch_correspondences.hpp"
 #include "../common/visible_model.hpp"
 #include "ladderflow/plugin.hpp"
@@ -230,19 +231,13 @@ class IcpCloud : public Node {
   // points' centre (what the scan pins stays where it is).
   void level_the_rungs(Eigen::Matrix4d& pose, const pcl::PointCloud<pcl::PointNormal>::Ptr& source,
                        const NearestDistances<pcl::PointNormal>& target_index, ProcessContext& context) const {
-    const Eigen::Vector3d normal = pose.block<3, 1>(0, 1), x = pose.block<3, 1>(0, 0);
-    Eigen::Vector3d level = normal.cross(Eigen::Vector3d::UnitZ());
-    if (level.norm() < 0.1) return;  // the face lies flat: no rungs to level
-    level.normalize();
-    if (level.dot(x) < 0) level = -level;
-    const Eigen::Vector3d up = level.cross(normal);
-    if (up.z() <= 0) return;
+    const Eigen::Vector3d x = pose.block<3, 1>(0, 0);
+    Eigen::Matrix3d turned;
+    if (!level_rungs(x, pose.block<3, 1>(0, 1), turned)) return;
     const double tilt = std::asin(std::clamp(x.z(), -1.0, 1.0));
     if (std::abs(tilt) < 1e-6) return;
     Eigen::Vector3d centre;
     if (matched_centre(source, target_index, centre) < 10) return;
-    Eigen::Matrix3d turned;
-    turned << level, normal, up;
     const Eigen::Matrix3d turn = turned * pose.topLeftCorner<3, 3>().transpose();
     pose.topLeftCorner<3, 3>() = turned;
     pose.block<3, 1>(0, 3) = centre + turn * (pose.block<3, 1>(0, 3) - centre);
@@ -277,22 +272,16 @@ class IcpCloud : public Node {
     const Eigen::Vector3d origin = pose.topRightCorner<3, 1>();
     double half_width = 0;
     for (const auto& p : source->points) half_width = std::max(half_width, std::abs((R.transpose() * (p.getVector3fMap().cast<double>() - origin)).x()));
-    std::vector<Eigen::Vector3d> wall;
-    for (const auto& p : scene.points) {
-      const Eigen::Vector3d q = R.transpose() * (p.cast<double>() - origin);
+    std::vector<int> wall;
+    for (std::size_t i = 0; i < scene.size(); ++i) {
+      const Eigen::Vector3d q = R.transpose() * (scene.points[i].cast<double>() - origin);
       if (q.y() < -0.40 || q.y() > -0.08 || std::abs(q.x()) > half_width + 0.2) continue;
-      wall.push_back(p.cast<double>());
+      wall.push_back(static_cast<int>(i));
     }
     if (wall.size() < 50) return;
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (const auto& p : wall) mean += p;
-    mean /= static_cast<double>(wall.size());
-    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-    for (const auto& p : wall) covariance += (p - mean) * (p - mean).transpose();
-    covariance /= static_cast<double>(wall.size());
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
-    Eigen::Vector3d normal = solver.eigenvectors().col(0);
-    if (std::sqrt(std::max(0.0, solver.eigenvalues()(0))) > 0.05) return;  // not flat (a noisy wall spreads 3 cm): no wall
+    const PointShape shape = point_shape(scene.points, wall);
+    const Eigen::Vector3d normal = shape.axes.col(2);
+    if (std::sqrt(shape.eigenvalues[2]) > 0.05) return;  // not flat (a noisy wall spreads 3 cm): no wall
     if (std::abs(normal.z()) > std::sin(10 * M_PI / 180)) return;                        // not upright
     const Eigen::Vector2d face(R(0, 1), R(1, 1)), facing(normal.x(), normal.y());
     if (face.norm() < 0.5) return;

@@ -53,6 +53,7 @@
 #include "../common/parallel.hpp"
 #include "../common/plane_ransac.hpp"
 #include "../common/point_shape.hpp"
+#include "../common/rotation.hpp"
 #include "../common/visible_model.hpp"
 #include "ladder_shapes.hpp"
 #include "ladderflow/plugin.hpp"
@@ -220,17 +221,8 @@ class LadderAxis : public Node {
     const char* best_kind = "none";
     const auto consider = [&](const char* kind, Eigen::Vector3d x, Eigen::Vector3d up, const Eigen::Vector3d& axis_point,
                               double low, double high, double shape_score) {
-      if (level_rungs_) {
-        // The face's normal stays; x becomes the level direction in the face, up the one square to it.
-        const Eigen::Vector3d normal = up.cross(x).normalized();
-        Eigen::Vector3d level = normal.cross(Eigen::Vector3d::UnitZ());
-        if (level.norm() > 0.1) {
-          level.normalize();
-          if (level.dot(x) < 0) level = -level;
-          const Eigen::Vector3d turned_up = level.cross(normal);
-          if (turned_up.z() > 0) x = level, up = turned_up;
-        }
-      }
+      // The face's normal stays; x becomes the level direction in the face, up the one square to it.
+      if (Eigen::Matrix3d axes; level_rungs_ && level_rungs(x, up.cross(x).normalized(), axes)) x = axes.col(0), up = axes.col(2);
       double foot = low;
       if (std::isfinite(floor_z)) {
         foot = (floor_z - axis_point.z()) / up.z();
