@@ -64,39 +64,36 @@ ladderflow_add_plugin(filters SOURCES
   filters/facing_viewpoint.cpp
   filters/remove_veil_points.cpp
   filters/remove_round_walls.cpp
-  LIBRARIES ${LADDERFLOW_PCL_LIBRARIES})
+  LIBRARIES ${PCL_COMMON_LIBRARIES} FLANN::FLANN)
 
 ladderflow_add_plugin(features SOURCES
   features/normals.cpp
   features/vector_pair_keypoints.cpp
-  LIBRARIES ${LADDERFLOW_PCL_LIBRARIES})
+  LIBRARIES ${PCL_COMMON_LIBRARIES} FLANN::FLANN)
 
 ladderflow_add_plugin(registration SOURCES
   registration/icp.cpp
   registration/icp_cloud.cpp
   registration/ladder_axis.cpp
+  LIBRARIES ${PCL_COMMON_LIBRARIES} FLANN::FLANN)
+
+# The FPFH baseline needs libpcl_features (its pair features are not a
+# template), whose loading costs 30 ms: a library of its own, which the
+# registry opens only for registration.fpfh_ransac, after the one above.
+ladderflow_add_plugin(registration_fpfh SOURCES
   registration/fpfh_ransac.cpp
-  LIBRARIES ${LADDERFLOW_PCL_LIBRARIES})
+  LIBRARIES ${PCL_COMMON_LIBRARIES} pcl_features FLANN::FLANN)
 
 ladderflow_add_plugin(verification SOURCES
   verification/model_coverage.cpp
-  LIBRARIES ${LADDERFLOW_PCL_LIBRARIES})
+  LIBRARIES ${PCL_COMMON_LIBRARIES} FLANN::FLANN)
 
-foreach(family io_files io io_pcl filters features registration verification)
+foreach(family io_files io io_pcl filters features registration registration_fpfh verification)
   target_include_directories(ladderflow_${family} PRIVATE ${PCL_INCLUDE_DIRS})
   target_compile_definitions(ladderflow_${family} PRIVATE ${PCL_DEFINITIONS})
 endforeach()
 
-# The dynamic loader resolves every symbol reference of a library it loads
-# for a plugin by searching the plugin's dependencies breadth first, in the
-# order the plugin names them. PCL's libraries are linked with -z now and
-# hold some 230 000 references, most to themselves (pcl_features alone
-# 116 000): naming them first, the largest first, lets each find its own
-# symbols at the head of the search (10 ms of each start-up). Only
-# libraries these plugins load anyway (pcl_segmentation needs them all).
-set(LADDERFLOW_PCL_SEARCH_ORDER ${PCL_FEATURES_LIBRARY} ${PCL_SEGMENTATION_LIBRARY} ${PCL_SAMPLE_CONSENSUS_LIBRARY}
-  ${PCL_FILTERS_LIBRARY} ${PCL_SEARCH_LIBRARY} ${PCL_KDTREE_LIBRARY})
-foreach(family filters features registration verification)
-  target_link_options(ladderflow_${family} PRIVATE "LINKER:--push-state,--no-as-needed" ${LADDERFLOW_PCL_SEARCH_ORDER}
-    "LINKER:--pop-state")
+foreach(family filters features registration registration_fpfh verification)
+  target_compile_definitions(ladderflow_${family} PRIVATE PCL_NO_PRECOMPILE)
 endforeach()
+

@@ -58,7 +58,7 @@ target_compile_definitions(ladderflow_tests PRIVATE
   LADDERFLOW_ABI_PLUGIN_DIR="${ABI_PLUGIN_DIR}")
 # The tests load plugins and run the CLI: build them first.
 add_dependencies(ladderflow_tests ladderflow ladderflow_abi_mismatch
-  ladderflow_testing ladderflow_io ladderflow_io_pcl ladderflow_filters ladderflow_geometry ladderflow_features ladderflow_registration ladderflow_verification)
+  ladderflow_testing ladderflow_io ladderflow_io_pcl ladderflow_filters ladderflow_geometry ladderflow_features ladderflow_registration ladderflow_registration_fpfh ladderflow_verification)
 gtest_discover_tests(ladderflow_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 
 # A plugin built outside the tree against an install, dropped into
@@ -77,16 +77,18 @@ target_compile_definitions(ladderflow_plugin_internal_tests PRIVATE ${PCL_DEFINI
 target_link_libraries(ladderflow_plugin_internal_tests PRIVATE ladderflow_framework ${PCL_LIBRARIES} GTest::gtest_main)
 gtest_discover_tests(ladderflow_plugin_internal_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 
-# io's normal estimation, compiled from PCL's templates in the io plugin,
-# against libpcl_features' own (which this program links).
-add_executable(ladderflow_io_internal_tests support/test_support.cpp unit/test_io_normals.cpp)
-target_include_directories(ladderflow_io_internal_tests PRIVATE ${PCL_INCLUDE_DIRS})
-target_compile_definitions(ladderflow_io_internal_tests PRIVATE ${PCL_DEFINITIONS}
+# The PCL classes the plugins compile from PCL's templates (io's normal
+# estimation, the compute families' filters and plane fit) against the
+# bits of PCL's own libraries, which this program links.
+add_executable(ladderflow_pcl_template_tests support/test_support.cpp unit/test_io_normals.cpp
+  unit/test_pcl_templates_in_plugins.cpp)
+target_include_directories(ladderflow_pcl_template_tests PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(ladderflow_pcl_template_tests PRIVATE ${PCL_DEFINITIONS}
   LADDERFLOW_CLI="$<TARGET_FILE:ladderflow>" LADDERFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   LADDERFLOW_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
-target_link_libraries(ladderflow_io_internal_tests PRIVATE ladderflow_framework ${PCL_LIBRARIES} GTest::gtest_main)
-add_dependencies(ladderflow_io_internal_tests ladderflow_io)
-gtest_discover_tests(ladderflow_io_internal_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+target_link_libraries(ladderflow_pcl_template_tests PRIVATE ladderflow_framework ${PCL_LIBRARIES} GTest::gtest_main)
+add_dependencies(ladderflow_pcl_template_tests ladderflow_io ladderflow_filters)
+gtest_discover_tests(ladderflow_pcl_template_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 
 # The Python module's tests (tests/python, pytest), when apps/python found
 # Python 3 and pybind11 and built the module.

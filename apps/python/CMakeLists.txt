@@ -53,7 +53,7 @@ target_link_libraries(ladderflow_python PRIVATE ladderflow_session ladderflow_fr
 # Graphs run their plugins, which the registry finds beside the framework
 # library: build them with the module.
 add_dependencies(ladderflow_python ladderflow_io ladderflow_filters ladderflow_geometry ladderflow_features
-  ladderflow_registration ladderflow_verification)
+  ladderflow_registration ladderflow_registration_fpfh ladderflow_verification)
 
 # Installed where the interpreter looks under the prefix: Debian's own
 # folder for /usr, python3.X/dist-packages otherwise (on Debian, on the
