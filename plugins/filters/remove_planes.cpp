@@ -314,22 +314,39 @@ class RemovePlanes : public Node {
   double smallest_rectangle(const std::vector<Eigen::Vector2d>& flat) const {
     std::vector<Eigen::Vector2d> octagon;
     if (!flat.empty()) {
+      // The eight extremes in one pass; each point's projections are
+      // computed once (the first point that reaches the largest wins).
+      Eigen::Vector2d directions[8];
+      double best_value[8];
+      std::size_t best[8];
       for (int k = 0; k < 8; ++k) {
-        const Eigen::Vector2d d(std::cos(k * M_PI / 4), std::sin(k * M_PI / 4));
-        std::size_t best = 0;
-        for (std::size_t i = 1; i < flat.size(); ++i)
-          if (d.dot(flat[i]) > d.dot(flat[best])) best = i;
-        if (octagon.empty() || flat[best] != octagon.back()) octagon.push_back(flat[best]);
+        directions[k] = Eigen::Vector2d(std::cos(k * M_PI / 4), std::sin(k * M_PI / 4));
+        best_value[k] = directions[k].dot(flat[0]);
+        best[k] = 0;
       }
+      for (std::size_t i = 1; i < flat.size(); ++i)
+        for (int k = 0; k < 8; ++k) {
+          const double value = directions[k].dot(flat[i]);
+          if (value > best_value[k]) best_value[k] = value, best[k] = i;
+        }
+      for (int k = 0; k < 8; ++k)
+        if (octagon.empty() || flat[best[k]] != octagon.back()) octagon.push_back(flat[best[k]]);
       while (octagon.size() > 1 && octagon.front() == octagon.back()) octagon.pop_back();
     }
     std::vector<Eigen::Vector2d> outline;
     if (octagon.size() >= 3) {
       // Inside by a micrometre: far more than rounding can move a projection.
+      const std::size_t corners = octagon.size();
+      std::vector<Eigen::Vector2d> edges(corners);
+      std::vector<double> margins(corners);
+      for (std::size_t e = 0; e < corners; ++e) {
+        edges[e] = octagon[(e + 1) % corners] - octagon[e];
+        margins[e] = 1e-6 * edges[e].norm();
+      }
       const auto inside = [&](const Eigen::Vector2d& q) {
-        for (std::size_t e = 0; e < octagon.size(); ++e) {
-          const Eigen::Vector2d a = octagon[e], edge = octagon[(e + 1) % octagon.size()] - a, w = q - a;
-          if (edge.x() * w.y() - edge.y() * w.x() <= 1e-6 * edge.norm()) return false;
+        for (std::size_t e = 0; e < corners; ++e) {
+          const Eigen::Vector2d w = q - octagon[e];
+          if (edges[e].x() * w.y() - edges[e].y() * w.x() <= margins[e]) return false;
         }
         return true;
       };
