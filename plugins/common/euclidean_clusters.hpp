@@ -82,10 +82,12 @@ constexpr std::size_t kQueryBlock = 16384;
 // Connected components of "closer than link_distance(min of the two
 // ranges)", from neighbour lists found a batch at a time: queries are
 // grouped by the radius they need (within 25%), so near, dense points do
-// not pay for the far ones' wider search. search(queries, radius, keep)
-// calls keep(q, j, squared) for the neighbours j of queries[q] (from
-// several threads at once, each q from one); the lists of a block of
-// queries are merged into the components before the next block is asked.
+// not pay for the far ones' wider search. search(queries, radius,
+// every_point, keep) calls keep(q, j, squared) for the neighbours j of
+// queries[q] (from several threads at once, each q from one); the lists of
+// a block of queries are merged into the components before the next block
+// is asked. `every_point`: this batch holds every point (one radius for
+// all), so a pair may be reported from one of its two points only.
 template <class Search>
 DisjointSets linked_components(const PointCloud& cloud, double tolerance_m, double tolerance_per_m, Search&& search) {
   const auto link_distance = [&](double range) { return std::max(tolerance_m, tolerance_per_m * range); };
@@ -112,7 +114,7 @@ DisjointSets linked_components(const PointCloud& cloud, double tolerance_m, doub
         const double limit = link_distance(std::min(range[i], range[j]));
         if (j != i && squared <= limit * limit) found[q].push_back(j);
       };
-      search(queries, batch_radius, keep);
+      search(queries, batch_radius, first == 0 && last == n, keep);
       for (std::size_t q = 0; q < queries.size(); ++q)
         for (int j : found[q]) sets.unite(queries[q], j);
     }
@@ -127,7 +129,8 @@ inline std::vector<std::vector<int>> batch_clusters(const PointCloud& cloud, dou
   const auto pcl_cloud = pcl_bridge::to_pcl(cloud);
   pcl::search::FlannSearch<pcl::PointXYZ> index(false);
   index.setInputCloud(pcl_cloud);
-  DisjointSets sets = linked_components(cloud, tolerance_m, tolerance_per_m, [&](const std::vector<int>& queries, double radius, auto& keep) {
+  DisjointSets sets = linked_components(cloud, tolerance_m, tolerance_per_m, [&](const std::vector<int>& queries, double radius, bool,
+                                                                                  auto& keep) {
     std::vector<pcl::Indices> found;
     std::vector<std::vector<float>> squared;
     // The queries as a cloud of their own: PCL 1.13's FlannSearch sizes its
@@ -144,16 +147,28 @@ inline std::vector<std::vector<int>> batch_clusters(const PointCloud& cloud, dou
 }
 
 // The same lists from a grid one batch radius wide, the queries of a block
-// on the run's workers (each writes only its own queries' lists).
+// on the run's workers (each writes only its own queries' lists). When one
+// radius serves every point (a fixed tolerance, or every range within 25%
+// of it), each query looks only at the points after it in the grid's
+// order: every pair is still met once, the components are the same, and
+// the search is half as long.
 inline std::vector<std::vector<int>> grid_clusters(const PointCloud& cloud, double tolerance_m, double tolerance_per_m, int min_size,
                                                    int threads) {
   std::unique_ptr<RadiusGrid> grid;
   double grid_radius = -1;
-  DisjointSets sets = linked_components(cloud, tolerance_m, tolerance_per_m, [&](const std::vector<int>& queries, double radius, auto& keep) {
-    if (radius != grid_radius) grid = std::make_unique<RadiusGrid>(cloud.points, radius), grid_radius = radius;
+  std::vector<std::uint32_t> places;
+  DisjointSets sets = linked_components(cloud, tolerance_m, tolerance_per_m, [&](const std::vector<int>& queries, double radius,
+                                                                                  bool every_point, auto& keep) {
+    if (radius != grid_radius) grid = std::make_unique<RadiusGrid>(cloud.points, radius), grid_radius = radius, places.clear();
+    if (every_point && places.empty()) places = grid->places(cloud.size());
     parallel_ranges(queries.size(), threads, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t q = begin; q < end; ++q)
-        grid->visit_within(cloud.points[queries[q]], radius, [&](int j, float squared) { keep(q, j, squared); });
+      for (std::size_t q = begin; q < end; ++q) {
+        const auto visit = [&](int j, float squared) { keep(q, j, squared); };
+        if (every_point)
+          grid->visit_later_within(places[static_cast<std::size_t>(queries[q])], radius, visit);
+        else
+          grid->visit_within(cloud.points[queries[q]], radius, visit);
+      }
     }, 512);
   });
   return components(sets, min_size);

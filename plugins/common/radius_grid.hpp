@@ -88,6 +88,27 @@ class RadiusGrid {
     });
   }
 
+  // Where each of the `n` points the grid was made from lies in the grid's
+  // order (a point that is not finite: nowhere, the largest value).
+  std::vector<std::uint32_t> places(std::size_t n) const {
+    std::vector<std::uint32_t> place(n, std::numeric_limits<std::uint32_t>::max());
+    for (std::size_t k = 0; k < index_.size(); ++k) place[index_[k]] = static_cast<std::uint32_t>(k);
+    return place;
+  }
+
+  // visit_within for the grid's own point at `place`, over the points after
+  // it in the grid's order only: asked for every point, each pair within
+  // the radius is met once (from the first of the two), at half the cost.
+  template <class Visit>
+  void visit_later_within(std::uint32_t place, double radius_m, Visit&& visit) const {
+    if (place >= index_.size()) return;
+    const float limit = static_cast<float>(radius_m * radius_m);
+    scan(Eigen::Vector3f(x_[place], y_[place], z_[place]), radius_m, [&](std::size_t k, float d) {
+      if (d < limit) visit(static_cast<int>(index_[k]), d);
+      return false;
+    }, place + std::size_t{1});
+  }
+
   // Whether some point's squared distance to `q` (as FLANN sums it) is at
   // most radius_m squared: what "its nearest neighbour is within radius_m"
   // says of FLANN's nearest, without finding the nearest. Stops at the first.
@@ -113,8 +134,9 @@ class RadiusGrid {
   // Calls look(k, squared distance) for every point in the cells that
   // `radius_m` reaches around `q` (k: its place in the grid's order) until
   // look returns true.
+  // Places before `from` in the grid's order are skipped.
   template <class Look>
-  void scan(const Eigen::Vector3f& q, double radius_m, Look&& look) const {
+  void scan(const Eigen::Vector3f& q, double radius_m, Look&& look, std::size_t from = 0) const {
     if (index_.empty() || !q.allFinite()) return;
     // Cells within reach: one each way for the radius the grid was made for.
     const int reach = radius_m * 1.01 <= cell_ ? 1 : static_cast<int>(std::ceil(radius_m * 1.01 / cell_));
@@ -123,9 +145,12 @@ class RadiusGrid {
     for (int x = std::max(0, cx - reach); x <= std::min(nx_ - 1, cx + reach); ++x)
       for (int y = std::max(0, cy - reach); y <= std::min(ny_ - 1, cy + reach); ++y) {
         const std::size_t c = column_of(x, y);
+        if (start_[c + 1] <= from) continue;
         const int* first = zc_.data() + start_[c];
         const int* last = zc_.data() + start_[c + 1];
-        for (const int* it = std::lower_bound(first, last, cz - reach); it != last && *it <= cz + reach; ++it) {
+        const int* it = std::lower_bound(first, last, cz - reach);
+        it = std::max(it, zc_.data() + from);
+        for (; it != last && *it <= cz + reach; ++it) {
           const std::size_t k = static_cast<std::size_t>(it - zc_.data());
           // FLANN's L2_Simple: float, summed x, y, z from zero.
           float d = 0;

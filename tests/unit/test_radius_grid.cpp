@@ -7,7 +7,9 @@
 
 #include <pcl/filters/voxel_grid.h>
 
+#include <limits>
 #include <random>
+#include <set>
 
 #include "../../plugins/common/euclidean_clusters.hpp"
 #include "../../plugins/common/pcl_conversions.hpp"
@@ -150,4 +152,33 @@ TEST(AngleCell, ThePolynomialDecidesOnlyCellsAtanfWouldGiveToo) {
     check(y, x);
   EXPECT_EQ(differ, 0);
   EXPECT_LT(worst, kAngleCellMargin / 4) << "the polynomial's error must stay well inside the margin";
+}
+
+// Asked for every point, visit_later_within meets each pair within the
+// radius once, from the first of the two in the grid's order: the pairs of
+// visit_within's lists, none twice, none lost.
+TEST(RadiusGrid, LaterVisitsMeetEveryPairOnce) {
+  PointCloud cloud;
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<float> u(-1, 1);
+  for (int i = 0; i < 3000; ++i) cloud.points.emplace_back(u(rng), u(rng), 0.3f * u(rng));
+  cloud.points.emplace_back(std::nanf(""), 0.f, 0.f);
+  const RadiusGrid grid(cloud.points, 0.08);
+  const std::vector<std::uint32_t> places = grid.places(cloud.size());
+  EXPECT_EQ(places.back(), std::numeric_limits<std::uint32_t>::max());
+  std::set<std::pair<int, int>> all, later;
+  std::size_t visits = 0;
+  for (int i = 0; i < static_cast<int>(cloud.size()); ++i) {
+    grid.visit_within(cloud.points[static_cast<std::size_t>(i)], 0.08, [&](int j, float) {
+      if (j != i) all.insert({std::min(i, j), std::max(i, j)});
+    });
+    grid.visit_later_within(places[static_cast<std::size_t>(i)], 0.08, [&](int j, float) {
+      ++visits;
+      EXPECT_NE(j, i);
+      later.insert({std::min(i, j), std::max(i, j)});
+    });
+  }
+  ASSERT_GT(all.size(), 3000u);
+  EXPECT_EQ(later, all);
+  EXPECT_EQ(visits, all.size());
 }
