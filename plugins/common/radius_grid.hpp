@@ -120,14 +120,22 @@ class RadiusGrid {
   }
 
   // The neighbours of `q` within `radius_m`, sorted as FLANN sorts them
-  // (by squared distance, then index).
+  // (by squared distance, then index). `scratch` is the caller's, one per
+  // thread: a thread_local here would cost a call into the loader for
+  // every query (this is a plugin library, opened at run time).
+  using Scratch = std::vector<std::pair<float, int>>;
+  void within(const Eigen::Vector3f& q, double radius_m, std::vector<int>& indices, std::vector<float>& squared,
+              Scratch& scratch) const {
+    scratch.clear();
+    visit_within(q, radius_m, [&](int i, float d) { scratch.emplace_back(d, i); });
+    std::sort(scratch.begin(), scratch.end());
+    indices.resize(scratch.size());
+    squared.resize(scratch.size());
+    for (std::size_t k = 0; k < scratch.size(); ++k) squared[k] = scratch[k].first, indices[k] = scratch[k].second;
+  }
   void within(const Eigen::Vector3f& q, double radius_m, std::vector<int>& indices, std::vector<float>& squared) const {
-    scratch_.clear();
-    visit_within(q, radius_m, [&](int i, float d) { scratch_.emplace_back(d, i); });
-    std::sort(scratch_.begin(), scratch_.end());
-    indices.resize(scratch_.size());
-    squared.resize(scratch_.size());
-    for (std::size_t k = 0; k < scratch_.size(); ++k) squared[k] = scratch_[k].first, indices[k] = scratch_[k].second;
+    Scratch scratch;
+    within(q, radius_m, indices, squared, scratch);
   }
 
  private:
@@ -181,11 +189,7 @@ class RadiusGrid {
   std::vector<std::uint32_t> start_, index_;
   std::vector<float> x_, y_, z_;
   std::vector<int> zc_;
-  // Per thread: within() is then safe to call from several at once.
-  static thread_local std::vector<std::pair<float, int>> scratch_;
 };
-
-inline thread_local std::vector<std::pair<float, int>> RadiusGrid::scratch_;
 
 // visit(i, neighbours) for every point i of `points` with its neighbours
 // within `radius_m` (FLANN's list, in FLANN's order), on `threads`
@@ -196,8 +200,9 @@ void visit_neighbourhoods(const std::vector<Eigen::Vector3f>& points, double rad
   parallel_ranges(points.size(), threads, [&](std::size_t begin, std::size_t end) {
     std::vector<int> near;
     std::vector<float> squared;
+    RadiusGrid::Scratch scratch;
     for (std::size_t i = begin; i < end; ++i) {
-      grid.within(points[i], radius_m, near, squared);
+      grid.within(points[i], radius_m, near, squared, scratch);
       visit(i, near);
     }
   });
