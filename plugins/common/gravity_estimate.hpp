@@ -21,7 +21,6 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
-#include <unordered_set>
 #include <vector>
 
 #include "plane_ransac.hpp"
@@ -67,13 +66,27 @@ inline double angle(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 
 inline std::vector<Eigen::Vector3f> thinned(const std::vector<Eigen::Vector3f>& points, const GravityOptions& o) {
   const std::size_t stride = std::max<std::size_t>(1, points.size() / std::max<std::size_t>(1, o.max_sample));
-  std::unordered_set<std::uint64_t> seen;
+  // The cells seen: an open-addressing table of their keys (a key is 63
+  // bits, so all ones marks a free slot), at most half full. A node-based
+  // set cost an allocation per point.
+  const std::size_t sampled = (points.size() + stride - 1) / stride;
+  std::size_t capacity = 16;
+  while (capacity < 2 * sampled) capacity *= 2;
+  constexpr std::uint64_t free_slot = ~std::uint64_t{0};
+  std::vector<std::uint64_t> seen(capacity, free_slot);
+  const auto first_time = [&](std::uint64_t key) {
+    for (std::size_t slot = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 20) & (capacity - 1);;
+         slot = (slot + 1) & (capacity - 1)) {
+      if (seen[slot] == key) return false;
+      if (seen[slot] == free_slot) return seen[slot] = key, true;
+    }
+  };
   std::vector<Eigen::Vector3f> out;
   for (std::size_t i = 0; i < points.size(); i += stride) {
     const Eigen::Vector3f& p = points[i];
     if (!p.allFinite() || p.cwiseAbs().maxCoeff() > 1e4f) continue;
     const auto cell = [&](float v) { return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(v / o.voxel_m)) + (1 << 20)) & 0x1fffff; };
-    if (seen.insert(cell(p.x()) << 42 | cell(p.y()) << 21 | cell(p.z())).second) out.push_back(p);
+    if (first_time(cell(p.x()) << 42 | cell(p.y()) << 21 | cell(p.z()))) out.push_back(p);
   }
   return out;
 }

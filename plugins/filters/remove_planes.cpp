@@ -16,10 +16,11 @@
 #include <pcl/sample_consensus/model_types.h>
 #include <pcl/segmentation/sac_segmentation.h>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
+#include <numeric>
 #include <optional>
 
 #include "../common/cloud_ops.hpp"
@@ -143,6 +144,8 @@ class RemovePlanes : public Node {
     // random order of what is left.
     const std::vector<int> order = seeded_permutation(cloud.size(), seed_ + 1);
     std::size_t left = cloud.size();  // neither removed nor set aside
+    std::vector<int> alive(cloud.size());  // those points, in index order
+    std::iota(alive.begin(), alive.end(), 0);
     const int threads = worker_threads(context);
     for (std::int64_t fit = 0; fit < max_planes_; ++fit) {
       // Candidates: not removed, not on a small plane already seen.
@@ -157,7 +160,7 @@ class RemovePlanes : public Node {
         if (!removed[order[k]] && !set_aside[order[k]]) sample.push_back(order[k]);
       const auto plane = fit_plane(cloud, sample, fit_count, distance, seed_ + 2 + static_cast<std::uint64_t>(fit));
       if (!plane) break;
-      const std::vector<int> inliers = remaining_within(cloud, *plane, removed, set_aside, distance, 3 * beam_sigma, threads);
+      const std::vector<int> inliers = remaining_within(cloud, *plane, alive, distance, 3 * beam_sigma, threads);
       if (static_cast<std::int64_t>(inliers.size()) < min_inliers_) break;
       left -= inliers.size();
       const Eigen::Vector3d normal = plane->head<3>();
@@ -165,6 +168,7 @@ class RemovePlanes : public Node {
       const bool large = coverage.area >= min_area_ ||
                          (coverage.area >= min_dense_area_ && coverage.area >= min_fill_ * coverage.rectangle);
       for (int i : inliers) (large ? removed : set_aside)[i] = 1;
+      alive.erase(std::remove_if(alive.begin(), alive.end(), [&](int i) { return removed[i] || set_aside[i]; }), alive.end());
       char line[160];
       std::snprintf(line, sizeof(line), "plane %lld: %zu inliers, %.2f m^2 covered of %.2f m^2: %s",
                     static_cast<long long>(fit + 1), inliers.size(), coverage.area, coverage.rectangle,
@@ -244,21 +248,27 @@ class RemovePlanes : public Node {
     double rectangle = 0;  // of the inliers' bounding rectangle, in their principal axes
   };
 
-  // The remaining points within `distance` of the plane, in index order,
-  // tested on the run's workers (each part in order, parts in order).
-  static std::vector<int> remaining_within(const PointCloud& cloud, const Eigen::Vector4d& plane, const std::vector<char>& removed,
-                                           const std::vector<char>& set_aside, double distance, double face_on_distance,
-                                           int threads) {
-    const std::size_t n = cloud.size();
+  // The points of `alive` (the remaining ones, in index order) within
+  // `distance` of the plane, in index order, tested on the run's workers
+  // (each part in order, parts in order). Face on, within
+  // `face_on_distance` times the cosine of incidence: off * |p| <=
+  // face_on * |n.p|, which |n.p| <= |p| rules out (without the square
+  // root) once off exceeds face_on by more than rounding can move either.
+  static std::vector<int> remaining_within(const PointCloud& cloud, const Eigen::Vector4d& plane, const std::vector<int>& alive,
+                                           double distance, double face_on_distance, int threads) {
+    const std::size_t n = alive.size();
     const std::size_t parts = static_cast<std::size_t>(std::max(1, threads));
+    const bool face_on = face_on_distance > distance;
+    const double beyond_face_on = face_on_distance * (1 + 1e-6);
     std::vector<std::vector<int>> found(parts);
     parallel_tasks(parts, threads, [&](std::size_t part) {
-      for (std::size_t i = n * part / parts; i < n * (part + 1) / parts; ++i) {
-        if (removed[i] || set_aside[i]) continue;
-        const Eigen::Vector3d p = cloud.points[i].cast<double>();
+      for (std::size_t k = n * part / parts; k < n * (part + 1) / parts; ++k) {
+        const int i = alive[k];
+        const Eigen::Vector3d p = cloud.points[static_cast<std::size_t>(i)].cast<double>();
         const double off = std::abs(plane.head<3>().dot(p) + plane[3]);
-        if (off <= distance || (face_on_distance > distance && off * p.norm() <= face_on_distance * std::abs(plane.head<3>().dot(p))))
-          found[part].push_back(static_cast<int>(i));
+        if (off <= distance ||
+            (face_on && off <= beyond_face_on && off * p.norm() <= face_on_distance * std::abs(plane.head<3>().dot(p))))
+          found[part].push_back(i);
       }
     });
     std::vector<int> inliers = std::move(found[0]);
