@@ -38,13 +38,36 @@ class SensorView {
   // whose 1440 x 721 cells would be 4 MB to clear for every check.
   SensorView(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3f& centre, double cone_rad,
              double cell_rad = 0.25 * M_PI / 180, double line_gap_rad = 4 * M_PI / 180, int threads = 1)
+      : SensorView(points, std::vector<Cone>{{centre, cone_rad}}, cell_rad, line_gap_rad, threads) {}
+
+  // A cone: the returns within `angle_rad` of `centre`'s direction.
+  struct Cone {
+    Eigen::Vector3f centre;
+    double angle_rad;
+  };
+  // The returns within any of `cones` (every return when one of them is
+  // the whole sphere): a ladder seen from close up is in no one narrow
+  // cone, but in a few around its parts.
+  SensorView(const std::vector<Eigen::Vector3f>& points, const std::vector<Cone>& cones, double cell_rad = 0.25 * M_PI / 180,
+             double line_gap_rad = 4 * M_PI / 180, int threads = 1)
       : cell_(cell_rad),
         gap_cells_(static_cast<int>(std::ceil(line_gap_rad / cell_rad))),
         azimuths_(static_cast<int>(std::ceil(2 * M_PI / cell_rad))),
         elevations_(static_cast<int>(std::ceil(M_PI / cell_rad)) + 1) {
-    const bool everywhere = centre.norm() < 1e-6f || cone_rad >= M_PI;
-    const Eigen::Vector3f axis = everywhere ? Eigen::Vector3f::UnitX() : centre.normalized();
-    const float cos_cone = static_cast<float>(std::cos(std::min(cone_rad, M_PI)));
+    bool everywhere = cones.empty();
+    std::vector<Eigen::Vector3f> axes;
+    std::vector<float> cos_cones;
+    for (const Cone& cone : cones) {
+      if (cone.centre.norm() < 1e-6f || cone.angle_rad >= M_PI) everywhere = true;
+      if (everywhere) break;
+      axes.push_back(cone.centre.normalized());
+      cos_cones.push_back(static_cast<float>(std::cos(cone.angle_rad)));
+    }
+    const auto in_a_cone = [&](const Eigen::Vector3f& p, float range) {
+      for (std::size_t k = 0; k < axes.size(); ++k)
+        if (!(p.dot(axes[k]) < cos_cones[k] * range)) return true;
+      return false;
+    };
     constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
     std::vector<std::uint32_t> cell_of(points.size(), none);
     std::vector<int> rows((points.size() + 7) / 8, -1);
@@ -54,7 +77,7 @@ class SensorView {
         const float range = p.norm();
         if (!(range > 1e-6f) || !std::isfinite(range)) continue;
         if (i % 8 == 0) rows[i / 8] = elevation_cell(p);  // a sample is enough for the field of view
-        if (!everywhere && p.dot(axis) < cos_cone * range) continue;
+        if (!everywhere && !in_a_cone(p, range)) continue;
         cell_of[i] = static_cast<std::uint32_t>(azimuth_cell(p) + elevation_cell(p) * azimuths_);
       }
     });
@@ -92,15 +115,26 @@ class SensorView {
     const int de = static_cast<int>(std::ceil(theta / cell_));
     const int da = azimuth_span(p, theta);
     const int he = (de + 1) / 2, ha = (da + 1) / 2;
+    // Hidden: a return nearer than the limit in the inner window (half as
+    // wide each way). Sampled: any return in the whole window. Once one is
+    // found, only the inner window's cells can change the answer.
     bool sampled = false;
     for (int e = std::max(0, e0 - de); e <= std::min(elevations_ - 1, e0 + de); ++e) {
       const bool inner_row = std::abs(e - e0) <= he;
+      if (!inner_row) {
+        if (!sampled) visit_row(e, a0 - da, a0 + da, [&](int, float) { return sampled = true; });
+        continue;
+      }
       bool hidden = false;
-      visit_row(e, a0 - da, a0 + da, [&](int a, float r) {
-        if (r < limit && inner_row && std::abs(a - a0) <= ha) return hidden = true;
-        sampled = true;
-        return false;
-      });
+      if (sampled) {
+        visit_row(e, a0 - ha, a0 + ha, [&](int, float r) { return hidden = r < limit; });
+      } else {
+        visit_row(e, a0 - da, a0 + da, [&](int a, float r) {
+          if (r < limit && std::abs(a - a0) <= ha) return hidden = true;
+          sampled = true;
+          return false;
+        });
+      }
       if (hidden) return Sight::Hidden;
     }
     // Beyond the last line of the field of view nothing is seen, though

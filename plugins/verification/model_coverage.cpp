@@ -141,11 +141,25 @@ class ModelCoverage : public Node {
     if (context.has_input("sensor_from_level"))
       to_sensor_frame = context.input<Pose>("sensor_from_level").matrix.topLeftCorner<3, 3>().cast<float>();
     if (context.has_input("view")) {
-      const Eigen::Vector3f middle = (pose * Eigen::Vector4d(0, 0, 0.5 * (dims.bottom_z + dims.top_z), 1)).head<3>().cast<float>();
-      const double reach = 0.5 * std::hypot(dims.top_z - dims.bottom_z, 2 * dims.rail_x) + 0.5;
-      const double cone = middle.norm() > reach ? std::asin(reach / middle.norm()) + 0.05 : M_PI;
-      view = std::make_unique<SensorView>(context.input<PointCloud>("view").points, to_sensor_frame * middle, cone,
-                                          0.25 * M_PI / 180, 4 * M_PI / 180, worker_threads(context));
+      // The returns a check looks at: a cone around the ladder's middle
+      // that holds every point within half a metre of it; from closer than
+      // that, cones around each quarter of its length (the one cone would
+      // be the whole sphere, every return of the scan).
+      const auto cone_around = [&](double from_z, double to_z) {
+        const Eigen::Vector3f centre = (pose * Eigen::Vector4d(0, 0, 0.5 * (from_z + to_z), 1)).head<3>().cast<float>();
+        const double reach = 0.5 * std::hypot(to_z - from_z, 2 * dims.rail_x) + 0.5;
+        return SensorView::Cone{to_sensor_frame * centre, centre.norm() > reach ? std::asin(reach / centre.norm()) + 0.05 : M_PI};
+      };
+      std::vector<SensorView::Cone> cones{cone_around(dims.bottom_z, dims.top_z)};
+      if (cones[0].angle_rad >= M_PI) {
+        cones.clear();
+        for (int k = 0; k < 4; ++k) {
+          const double length = dims.top_z - dims.bottom_z;
+          cones.push_back(cone_around(dims.bottom_z + 0.25 * k * length, dims.bottom_z + 0.25 * (k + 1) * length));
+        }
+      }
+      view = std::make_unique<SensorView>(context.input<PointCloud>("view").points, cones, 0.25 * M_PI / 180, 4 * M_PI / 180,
+                                          worker_threads(context));
     }
     // The widest confirmation distance at this pose: hole samples keep clear of the model by more.
     double widest = inlier_;

@@ -132,6 +132,22 @@ TEST(SensorView, NothingBeyondTheLastLineOfTheFieldOfViewIsExpected) {
   EXPECT_EQ(view.sight(Eigen::Vector3f(2, 0, top + 0.02f), 0.03, 0.25), SensorView::Sight::Unsampled);
 }
 
+// A view of cones keeps the returns of each: a wall 2 m ahead behind a
+// point hides it where a cone takes the wall in, and nothing hides it
+// where no cone does (no return is kept there).
+TEST(SensorView, ConesKeepTheReturnsOfEachAndNoOther) {
+  PointCloud wall;
+  for (double y = -3; y <= 3; y += 0.01)
+    for (double z = -1; z <= 1; z += 0.01) wall.points.emplace_back(2.0f, static_cast<float>(y), static_cast<float>(z));
+  const std::vector<SensorView::Cone> cones{{Eigen::Vector3f(2, 1.2f, 0), 0.1}, {Eigen::Vector3f(2, -1.2f, 0), 0.1}};
+  const SensorView view(wall.points, cones);
+  EXPECT_EQ(view.sight(Eigen::Vector3f(3, 1.8f, 0), 0.03, 0.05), SensorView::Sight::Hidden);
+  EXPECT_EQ(view.sight(Eigen::Vector3f(3, -1.8f, 0), 0.03, 0.05), SensorView::Sight::Hidden);
+  EXPECT_EQ(view.sight(Eigen::Vector3f(3, 0, 0), 0.03, 0.05), SensorView::Sight::Expected);
+  const SensorView whole(wall.points, std::vector<SensorView::Cone>{{Eigen::Vector3f(2, 1.2f, 0), 0.1}, {Eigen::Vector3f(0, 0, 0), 0.1}});
+  EXPECT_EQ(whole.sight(Eigen::Vector3f(3, 0, 0), 0.03, 0.05), SensorView::Sight::Hidden);
+}
+
 // Range noise lies along the beams: under a sensor 1.2 m up the floor is
 // seen face on and its returns spread 3 sigma off the plane, far off they
 // graze it and spread little, and one plane distance fits neither. Left
