@@ -136,7 +136,7 @@ else()
 endif()
 
 # issue #10's faster building blocks against the PCL routines they replace.
-add_executable(ladderflow_speed_internal_tests unit/test_radius_grid.cpp)
+add_executable(ladderflow_speed_internal_tests unit/test_radius_grid.cpp unit/test_plane_ransac_simd.cpp)
 target_include_directories(ladderflow_speed_internal_tests PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(ladderflow_speed_internal_tests PRIVATE ${PCL_DEFINITIONS})
 target_link_libraries(ladderflow_speed_internal_tests PRIVATE ladderflow_framework ${PCL_LIBRARIES} pcl_filters GTest::gtest_main)

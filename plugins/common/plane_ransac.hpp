@@ -3,8 +3,8 @@
 // is for generic x86-64: without SSE4.1 its inlier count takes the scalar
 // path, a dynamic-size Eigen dot product per point, and that count is
 // nearly all of plane removal's time. Here the points are laid out as
-// three float arrays so the count loop vectorises with plain -O2, and the
-// draws come from the node's seed. Same termination rule as PCL (stop when
+// three float arrays so the count loop vectorises (with AVX2 where the
+// processor has it), and the draws come from the node's seed. Same termination rule as PCL (stop when
 // a better plane is unlikely at 99% confidence), same least-squares refit
 // on the inliers of the best plane. Benchmarked against PCL's in
 // benchmarks/bench_stages.cpp.
@@ -17,7 +17,58 @@
 #include <random>
 #include <vector>
 
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
 namespace ladderflow {
+
+namespace plane_ransac_detail {
+
+// The points within `distance` of the plane: |a x + b y + c z + d| <
+// distance in float, summed left to right. The Debian build targets
+// generic x86-64 (4 floats a step); on a processor with AVX2 the same
+// arithmetic runs 8 at a time, with the same count (tests/unit/
+// test_plane_ransac_simd.cpp compares the two).
+inline std::size_t count_within_scalar(const float* x, const float* y, const float* z, std::size_t n, const Eigen::Vector4f& plane,
+                                       float distance) {
+  const float a = plane[0], b = plane[1], c = plane[2], d = plane[3];
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < n; ++i) count += std::abs(a * x[i] + b * y[i] + c * z[i] + d) < distance;
+  return count;
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target("avx2"))) inline std::size_t count_within_avx2(const float* x, const float* y, const float* z, std::size_t n,
+                                                                     const Eigen::Vector4f& plane, float distance) {
+  const __m256 a = _mm256_set1_ps(plane[0]), b = _mm256_set1_ps(plane[1]), c = _mm256_set1_ps(plane[2]), d = _mm256_set1_ps(plane[3]);
+  const __m256 limit = _mm256_set1_ps(distance), sign = _mm256_set1_ps(-0.0f);
+  std::size_t count = 0, i = 0;
+  for (; i + 8 <= n; i += 8) {
+    // ((a x + b y) + c z) + d: the scalar loop's order, no fused multiply-add.
+    __m256 v = _mm256_add_ps(_mm256_mul_ps(a, _mm256_loadu_ps(x + i)), _mm256_mul_ps(b, _mm256_loadu_ps(y + i)));
+    v = _mm256_add_ps(_mm256_add_ps(v, _mm256_mul_ps(c, _mm256_loadu_ps(z + i))), d);
+    const __m256 within = _mm256_cmp_ps(_mm256_andnot_ps(sign, v), limit, _CMP_LT_OQ);
+    count += static_cast<std::size_t>(__builtin_popcount(static_cast<unsigned>(_mm256_movemask_ps(within))));
+  }
+  return count + count_within_scalar(x + i, y + i, z + i, n - i, plane, distance);
+}
+
+inline bool has_avx2() {
+  static const bool yes = __builtin_cpu_supports("avx2");
+  return yes;
+}
+#endif
+
+inline std::size_t count_within(const float* x, const float* y, const float* z, std::size_t n, const Eigen::Vector4f& plane,
+                                float distance) {
+#if defined(__x86_64__) && defined(__GNUC__)
+  if (has_avx2()) return count_within_avx2(x, y, z, n, plane, distance);
+#endif
+  return count_within_scalar(x, y, z, n, plane, distance);
+}
+
+}  // namespace plane_ransac_detail
 
 class PlaneRansac {
  public:
@@ -57,13 +108,7 @@ class PlaneRansac {
   Eigen::Vector3f point(std::size_t i) const { return {x_[i], y_[i], z_[i]}; }
 
   std::size_t count_within(const Eigen::Vector4f& plane, float distance) const {
-    const float a = plane[0], b = plane[1], c = plane[2], d = plane[3];
-    const float* x = x_.data();
-    const float* y = y_.data();
-    const float* z = z_.data();
-    std::size_t count = 0;
-    for (std::size_t i = 0; i < x_.size(); ++i) count += std::abs(a * x[i] + b * y[i] + c * z[i] + d) < distance;
-    return count;
+    return plane_ransac_detail::count_within(x_.data(), y_.data(), z_.data(), x_.size(), plane, distance);
   }
 
   // Least squares: the plane through the inliers' centroid, normal along
