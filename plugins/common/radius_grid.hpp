@@ -23,6 +23,10 @@
 
 #include "parallel.hpp"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace ladderflow {
 
 class RadiusGrid {
@@ -82,7 +86,7 @@ class RadiusGrid {
   template <class Visit>
   void visit_within(const Eigen::Vector3f& q, double radius_m, Visit&& visit) const {
     const float limit = static_cast<float>(radius_m * radius_m);
-    scan(q, radius_m, [&](std::size_t k, float d) {
+    scan(q, radius_m, limit, [&](std::size_t k, float d) {
       if (d < limit) visit(static_cast<int>(index_[k]), d);
       return false;
     });
@@ -103,7 +107,7 @@ class RadiusGrid {
   void visit_later_within(std::uint32_t place, double radius_m, Visit&& visit) const {
     if (place >= index_.size()) return;
     const float limit = static_cast<float>(radius_m * radius_m);
-    scan(Eigen::Vector3f(x_[place], y_[place], z_[place]), radius_m, [&](std::size_t k, float d) {
+    scan(Eigen::Vector3f(x_[place], y_[place], z_[place]), radius_m, limit, [&](std::size_t k, float d) {
       if (d < limit) visit(static_cast<int>(index_[k]), d);
       return false;
     }, place + std::size_t{1});
@@ -115,7 +119,9 @@ class RadiusGrid {
   bool any_within(const Eigen::Vector3f& q, double radius_m) const {
     const double limit = radius_m * radius_m;
     bool found = false;
-    scan(q, radius_m, [&](std::size_t, float d) { return found = d <= limit; });
+    // No float above the limit passes it: the float just over it is a bound.
+    const float bound = std::nextafter(static_cast<float>(limit), std::numeric_limits<float>::infinity());
+    scan(q, radius_m, bound, [&](std::size_t, float d) { return found = d <= limit; });
     return found;
   }
 
@@ -140,11 +146,14 @@ class RadiusGrid {
 
  private:
   // Calls look(k, squared distance) for every point in the cells that
-  // `radius_m` reaches around `q` (k: its place in the grid's order) until
-  // look returns true.
-  // Places before `from` in the grid's order are skipped.
+  // `radius_m` reaches around `q` (k: its place in the grid's order) whose
+  // squared distance is at most `bound` (a float no caller's test can pass
+  // above), in the grid's order, until look returns true. Places before
+  // `from` are skipped. A column's points within reach are side by side
+  // in x_, y_, z_: their distances are computed four at a time (SSE2, in
+  // every x86-64), summed as the scalar loop sums them.
   template <class Look>
-  void scan(const Eigen::Vector3f& q, double radius_m, Look&& look, std::size_t from = 0) const {
+  void scan(const Eigen::Vector3f& q, double radius_m, float bound, Look&& look, std::size_t from = 0) const {
     if (index_.empty() || !q.allFinite()) return;
     // Cells within reach: one each way for the radius the grid was made for.
     const int reach = radius_m * 1.01 <= cell_ ? 1 : static_cast<int>(std::ceil(radius_m * 1.01 / cell_));
@@ -156,19 +165,46 @@ class RadiusGrid {
         if (start_[c + 1] <= from) continue;
         const int* first = zc_.data() + start_[c];
         const int* last = zc_.data() + start_[c + 1];
-        const int* it = std::lower_bound(first, last, cz - reach);
-        it = std::max(it, zc_.data() + from);
-        for (; it != last && *it <= cz + reach; ++it) {
-          const std::size_t k = static_cast<std::size_t>(it - zc_.data());
-          // FLANN's L2_Simple: float, summed x, y, z from zero.
-          float d = 0;
-          const float dx = q.x() - x_[k], dy = q.y() - y_[k], dz = q.z() - z_[k];
-          d += dx * dx;
-          d += dy * dy;
-          d += dz * dz;
-          if (look(k, d)) return;
-        }
+        const int* it = std::max(std::lower_bound(first, last, cz - reach), zc_.data() + from);
+        const int* end = it;
+        while (end != last && *end <= cz + reach) ++end;
+        if (scan_run(q, static_cast<std::size_t>(it - zc_.data()), static_cast<std::size_t>(end - zc_.data()), bound, look)) return;
       }
+  }
+
+  // look(k, d) for the places k in [begin, end) with d <= bound, in order;
+  // true when look stopped the scan.
+  template <class Look>
+  bool scan_run(const Eigen::Vector3f& q, std::size_t begin, std::size_t end, float bound, Look& look) const {
+    std::size_t k = begin;
+#if defined(__SSE2__)
+    const __m128 qx = _mm_set1_ps(q.x()), qy = _mm_set1_ps(q.y()), qz = _mm_set1_ps(q.z()), limit = _mm_set1_ps(bound);
+    for (; k + 4 <= end; k += 4) {
+      // FLANN's L2_Simple: float, summed x, y, z.
+      const __m128 dx = _mm_sub_ps(qx, _mm_loadu_ps(x_.data() + k));
+      const __m128 dy = _mm_sub_ps(qy, _mm_loadu_ps(y_.data() + k));
+      const __m128 dz = _mm_sub_ps(qz, _mm_loadu_ps(z_.data() + k));
+      const __m128 d = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
+      int near = _mm_movemask_ps(_mm_cmple_ps(d, limit));
+      if (!near) continue;
+      alignas(16) float ds[4];
+      _mm_store_ps(ds, d);
+      for (; near; near &= near - 1) {
+        const int lane = __builtin_ctz(static_cast<unsigned>(near));
+        if (look(k + static_cast<std::size_t>(lane), ds[lane])) return true;
+      }
+    }
+#endif
+    for (; k < end; ++k) {
+      // FLANN's L2_Simple: float, summed x, y, z from zero.
+      float d = 0;
+      const float dx = q.x() - x_[k], dy = q.y() - y_[k], dz = q.z() - z_[k];
+      d += dx * dx;
+      d += dy * dy;
+      d += dz * dz;
+      if (d <= bound && look(k, d)) return true;
+    }
+    return false;
   }
 
   // Clamped far outside the table (the int must not overflow): a query
