@@ -42,9 +42,9 @@ nodes:
   - id: search_volume            # all around the sensor (a 360 deg lidar sees behind it): 8 m each way, 3 m below to 4 m above
     type: filters.crop_box
     params: {center_m: [0.0, 0.0, 0.5], size_m: [16.0, 16.0, 7.0]}
-  - id: downsample               # 3 cm: enough for a rough pose, and every stage after it is cheaper
+  - id: downsample               # 3 cm: enough for a rough pose, and every stage after it is cheaper; each voxel summed in scan order (half the time of PCL's)
     type: filters.voxel_grid
-    params: {leaf_m: 0.03}
+    params: {leaf_m: 0.03, method: scan_order}
   - id: round_wall             # inside a tower or a tank: no plane takes a curved wall without the ladder in front of it
     type: filters.remove_round_walls
     params: {distance_m: 0.05, max_distance_m: 0.1, max_iterations: 200, seed: "${seed}"}

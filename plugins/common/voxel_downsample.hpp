@@ -32,7 +32,32 @@ struct VoxelEntry {
   bool operator<(const VoxelEntry& other) const { return voxel < other.voxel; }
 };
 
-inline std::vector<Eigen::Vector3f> voxel_centroids(const std::vector<Eigen::Vector3f>& points, float leaf, int threads = 1) {
+// The order the points of a voxel are summed in: PCL's (what its sort
+// leaves), or the scan's (a stable radix sort, several times cheaper; a
+// centroid of three points or more may then differ from PCL's in its last
+// bits).
+enum class VoxelOrder { pcl, scan };
+
+// Sorts by voxel, keeping the order of equal voxels: least significant
+// 13 bits first, as many passes as the largest voxel number needs.
+inline void stable_sort_by_voxel(std::vector<VoxelEntry>& entries) {
+  std::uint32_t largest = 0;
+  for (const auto& e : entries) largest = std::max(largest, e.voxel);
+  constexpr int kBits = 13;
+  constexpr std::size_t kBuckets = std::size_t{1} << kBits;
+  std::vector<VoxelEntry> other(entries.size());
+  std::vector<std::size_t> start(kBuckets + 1);
+  for (int shift = 0; shift < 32 && (largest >> shift) != 0; shift += kBits) {
+    std::fill(start.begin(), start.end(), 0);
+    for (const auto& e : entries) ++start[((e.voxel >> shift) & (kBuckets - 1)) + 1];
+    for (std::size_t b = 1; b <= kBuckets; ++b) start[b] += start[b - 1];
+    for (const auto& e : entries) other[start[(e.voxel >> shift) & (kBuckets - 1)]++] = e;
+    entries.swap(other);
+  }
+}
+
+inline std::vector<Eigen::Vector3f> voxel_centroids(const std::vector<Eigen::Vector3f>& points, float leaf, int threads = 1,
+                                                    VoxelOrder order = VoxelOrder::pcl) {
   std::vector<Eigen::Vector3f> out;
   std::vector<std::uint32_t> finite;
   finite.reserve(points.size());
@@ -70,8 +95,11 @@ inline std::vector<Eigen::Vector3f> voxel_centroids(const std::vector<Eigen::Vec
   });
   // PCL's sort, on the same entries in the same order: the points of a
   // voxel come out in PCL's order, and their float sum is PCL's.
-  boost::sort::spreadsort::integer_sort(entries.begin(), entries.end(),
-                                        [](const VoxelEntry& e, unsigned offset) { return e.voxel >> offset; });
+  if (order == VoxelOrder::pcl)
+    boost::sort::spreadsort::integer_sort(entries.begin(), entries.end(),
+                                          [](const VoxelEntry& e, unsigned offset) { return e.voxel >> offset; });
+  else
+    stable_sort_by_voxel(entries);
   std::vector<std::size_t> runs;
   for (std::size_t r = 0; r < n; ++r)
     if (r == 0 || entries[r].voxel != entries[r - 1].voxel) runs.push_back(r);

@@ -1,7 +1,10 @@
 // filters.voxel_grid: down-sampling (paper 2.2.2): one point, the
 // centroid, per occupied voxel. `method: own` (the default) computes PCL
 // VoxelGrid's voxels in its order several times faster, on the run's
-// workers (common/voxel_downsample.hpp); `method: pcl` is PCL's VoxelGrid.
+// workers (common/voxel_downsample.hpp); `method: scan_order` sums each
+// voxel's points in the scan's order instead of the order PCL's sort
+// leaves, which costs a stable radix sort instead of that sort (ladder.yaml's
+// 3 cm grid over a whole scan); `method: pcl` is PCL's VoxelGrid.
 //
 //   - id: downsample
 //     type: filters.voxel_grid
@@ -26,15 +29,20 @@ class VoxelGrid : public Node {
     c.output("out", PortType::Cloud, "one point per occupied voxel");
     // 1 cm keeps a 25 mm rail at two to three points across at 2 m.
     c.real("leaf_m", 0.01, "voxel edge length").range(0.0005, 10.0).with_unit("m");
-    c.string("method", std::string("own"), "own (PCL's voxels and order, faster; a centroid may differ in its last bit) or pcl (PCL's VoxelGrid)");
+    c.string("method", std::string("own"),
+             "own (PCL's voxels, order and centroids, bit for bit, faster), scan_order (the same voxels in the same order, each "
+             "centroid summed in the scan's order, faster again; one of three points or more may differ from PCL's in its last "
+             "bits) or pcl (PCL's VoxelGrid)");
     return c;
   }
 
   void configure(const Params& params) override {
     leaf_ = static_cast<float>(params.real("leaf_m"));
     const std::string method = params.string("method");
-    if (method != "own" && method != "pcl") throw std::invalid_argument("method must be own or pcl, not '" + method + "'");
-    own_ = method == "own";
+    if (method != "own" && method != "scan_order" && method != "pcl")
+      throw std::invalid_argument("method must be own, scan_order or pcl, not '" + method + "'");
+    own_ = method != "pcl";
+    order_ = method == "scan_order" ? VoxelOrder::scan : VoxelOrder::pcl;
   }
 
   void process(ProcessContext& context) override {
@@ -56,7 +64,7 @@ class VoxelGrid : public Node {
                                std::to_string((hi - lo).maxCoeff()) + " m (more than 2^31 voxels)");
     if (own_) {
       PointCloud out;
-      out.points = voxel_centroids(cloud.points, leaf_, worker_threads(context));
+      out.points = voxel_centroids(cloud.points, leaf_, worker_threads(context), order_);
       context.output("out", std::move(out));
       return;
     }
@@ -71,6 +79,7 @@ class VoxelGrid : public Node {
  private:
   float leaf_ = 0.01f;
   bool own_ = true;
+  VoxelOrder order_ = VoxelOrder::pcl;
 };
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include <random>
 
+#include "../../plugins/common/voxel_downsample.hpp"
 #include "../support/test_support.hpp"
 #include "ladderflow/single_node.hpp"
 
@@ -46,6 +47,30 @@ TEST(VoxelGridMethods, OwnGivesPclsPointsBitForBit) {
   Params bad;
   bad.set("method", std::string("octree"));
   EXPECT_THROW(run("filters.voxel_grid", bad, {{"in", Value::of(cloud)}}), std::exception);
+}
+
+// scan_order: PCL's voxels in PCL's order, each centroid the mean of the
+// same points (summed in another order: equal to within float rounding),
+// and the same bits for one thread and three.
+TEST(VoxelGridMethods, ScanOrderGivesPclsVoxelsInItsOrder) {
+  const PointCloud cloud = scan_like(1);
+  for (double leaf : {0.015, 0.03, 0.04}) {
+    Params own, scan;
+    own.set("leaf_m", leaf);
+    scan.set("leaf_m", leaf);
+    scan.set("method", std::string("scan_order"));
+    const auto a = run("filters.voxel_grid", own, {{"in", Value::of(cloud)}}).at("out").get<PointCloud>();
+    const auto b = run("filters.voxel_grid", scan, {{"in", Value::of(cloud)}}).at("out").get<PointCloud>();
+    ASSERT_EQ(a.size(), b.size()) << "leaf " << leaf;
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      ASSERT_LT((a.points[i] - b.points[i]).norm(), 1e-5f * (1 + a.points[i].norm())) << i;
+      differ += a.points[i] != b.points[i];
+    }
+    EXPECT_LT(differ, a.size() / 2) << "leaf " << leaf;
+    std::vector<Eigen::Vector3f> many(cloud.points);
+    EXPECT_EQ(voxel_centroids(many, static_cast<float>(leaf), 3, VoxelOrder::scan), b.points) << "leaf " << leaf;
+  }
 }
 
 TEST(RemoveVeilPointsSearch, GridAndFlannRemoveTheSamePoints) {
