@@ -46,13 +46,15 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <stdexcept>
+#include <string>
 
 #include "../common/cluster_tolerance.hpp"
 #include "../common/euclidean_clusters.hpp"
-#include "../common/nearest_distances.hpp"
 #include "../common/parallel.hpp"
 #include "../common/plane_ransac.hpp"
 #include "../common/point_shape.hpp"
+#include "../common/points_within.hpp"
 #include "../common/rotation.hpp"
 #include "../common/visible_model.hpp"
 #include "ladder_shapes.hpp"
@@ -99,6 +101,9 @@ class LadderAxis : public Node {
            "rails and rungs, a box's or a panel's is not").range(0, 1);
     c.real("short_face_weight", 0.3, "a short face's shape score is weighed by this: its ends unseen, it is weaker evidence than a "
            "whole ladder").range(0, 1);
+    c.string("search", std::string("grid"),
+             "how a posed model point finds a candidate point within reach: grid (stops at the first) or flann (the k-d "
+             "tree's nearest); the same scores");
     return c;
   }
 
@@ -116,6 +121,9 @@ class LadderAxis : public Node {
     min_face_height_ = p.real("min_face_height_m");
     short_face_weight_ = p.real("short_face_weight");
     max_face_fill_ = p.real("max_face_fill");
+    const std::string search = p.string("search");
+    if (search != "grid" && search != "flann") throw std::invalid_argument("search must be grid or flann, not '" + search + "'");
+    search_ = search == "flann" ? PointsWithin::Search::flann : PointsWithin::Search::grid;
   }
 
   void process(ProcessContext& context) override {
@@ -194,7 +202,7 @@ class LadderAxis : public Node {
     PointCloud evidence = cloud;
     if (planar) evidence.points.insert(evidence.points.end(), planar->points.begin(), planar->points.end());
     for (const auto& part : split_sources) evidence.points.insert(evidence.points.end(), part->points.begin(), part->points.end());
-    const NearestDistances<pcl::PointXYZ> nearest(pcl_bridge::to_pcl(evidence));
+    const PointsWithin evidence_near(evidence, 0.04, search_);
     // A share, so a sample will do: 600 of the visible points (the model's
     // points are in random order) put it within a few per cent, and every
     // hypothesis costs one query per point.
@@ -204,12 +212,8 @@ class LadderAxis : public Node {
       const std::size_t stride = std::max<std::size_t>(1, visible.points.size() / 600);
       std::vector<Eigen::Vector3f> sample;
       for (std::size_t i = 0; i < visible.points.size(); i += stride) sample.push_back(visible.points[i]);
-      const std::vector<float> squared = nearest.squared_at(sample);
-      std::size_t hits = 0;
-      for (std::size_t k = 0; k < sample.size(); ++k) {
-        const double r = std::max(0.04, 0.8 * sample[k].norm() * 0.6 * M_PI / 180.0);
-        hits += squared[k] <= r * r;
-      }
+      const std::size_t hits = evidence_near.count(
+          sample, [](const Eigen::Vector3f& p) { return std::max(0.04, 0.8 * p.norm() * 0.6 * M_PI / 180.0); });
       return static_cast<double>(hits) / static_cast<double>(sample.size());
     };
 
@@ -322,6 +326,7 @@ class LadderAxis : public Node {
   bool single_rails_ = false, level_rungs_ = false;
   double min_face_height_ = 0;
   double short_face_weight_ = 0.3, max_face_fill_ = 1.0;
+  PointsWithin::Search search_ = PointsWithin::Search::grid;
 };
 
 }  // namespace

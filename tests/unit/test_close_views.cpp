@@ -285,3 +285,26 @@ TEST(LadderAxis, ASolidPanelIsNoShortFace) {
   EXPECT_FALSE(found_with(panel));
   EXPECT_TRUE(found_with(band));
 }
+
+// The hypotheses' confirmed share asks, for each posed model point, whether
+// a candidate lies within reach: the grid (stopping at the first) and
+// FLANN's nearest give the same scores, so the same hypothesis and pose.
+TEST(LadderAxis, GridAndFlannSearchGiveTheSameHypothesis) {
+  const Model model = ladder_model();
+  PointCloud scan = test::visible_scan(model, test::facing_pose(3.0, 0.4, 170, -1.1));
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<float> u(-1, 1);
+  for (int i = 0; i < 400; ++i) scan.points.emplace_back(2.5f + u(rng), 2.f * u(rng), u(rng));  // clutter
+  std::map<std::string, Value> inputs{{"candidates", Value::of(scan)}, {"model", Value::of(model)}, {"floor_z", Value::of(-1.1)}};
+  Params grid, flann;
+  flann.set("search", std::string("flann"));
+  const auto a = run("registration.ladder_axis", grid, inputs);
+  const auto b = run("registration.ladder_axis", flann, inputs);
+  ASSERT_TRUE(a.at("found").get<bool>());
+  EXPECT_EQ(b.at("found").get<bool>(), true);
+  EXPECT_EQ(a.at("pose").get<Pose>().matrix, b.at("pose").get<Pose>().matrix);
+  EXPECT_NEAR(a.at("pose").get<Pose>().matrix(0, 3), 3.0, 0.1);
+  Params bad;
+  bad.set("search", std::string("octree"));
+  EXPECT_THROW(run("registration.ladder_axis", bad, inputs), std::exception);
+}
