@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 
 namespace ladderflow {
 
@@ -30,14 +31,33 @@ inline float approx_atan2(float y, float x) {
 // Far more than the polynomial's error and float rounding together.
 constexpr double kAngleCellMargin = 2e-5;
 
-// `exact` gives the angle as the caller's reference computes it.
+// The cells of one size. `exact` gives the angle as the caller's
+// reference computes it. The approximate path multiplies by the inverse
+// cell and truncates (no division, no call to floor): that moves t by a
+// few units in its last place, a billionth of the margin, so the cell it
+// decides is still the reference's, and near an edge the reference decides.
+class AngleCells {
+ public:
+  explicit AngleCells(double cell) : cell_(cell), inverse_(1 / cell), margin_(kAngleCellMargin / cell) {}
+
+  template <class Exact>
+  int of(float approx_angle, double offset, Exact&& exact) const {
+    const double t = (static_cast<double>(approx_angle) + offset) * inverse_;
+    if (std::abs(t) < 1e9) {
+      double f = static_cast<double>(static_cast<std::int64_t>(t));  // toward zero
+      if (f > t) f -= 1;                                              // floor
+      if (t - f > margin_ && f + 1 - t > margin_) return static_cast<int>(f);
+    }
+    return static_cast<int>(std::floor((static_cast<double>(exact()) + offset) / cell_));
+  }
+
+ private:
+  double cell_, inverse_, margin_;
+};
+
 template <class Exact>
 int angle_cell(float approx_angle, double offset, double cell, Exact&& exact) {
-  const double t = (static_cast<double>(approx_angle) + offset) / cell;
-  const double f = std::floor(t);
-  const double margin = kAngleCellMargin / cell;
-  if (t - f > margin && f + 1 - t > margin) return static_cast<int>(f);
-  return static_cast<int>(std::floor((static_cast<double>(exact()) + offset) / cell));
+  return AngleCells(cell).of(approx_angle, offset, exact);
 }
 
 }  // namespace ladderflow

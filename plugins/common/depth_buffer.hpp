@@ -25,7 +25,7 @@ namespace ladderflow {
 class DepthBuffer {
  public:
   // Cells `cell_rad` wide in bearing and elevation.
-  DepthBuffer(const std::vector<Eigen::Vector3f>& points, double cell_rad) : cell_(cell_rad) {
+  DepthBuffer(const std::vector<Eigen::Vector3f>& points, double cell_rad) : cell_(cell_rad), cells_(cell_rad) {
     std::vector<Cell> cells;
     cells.reserve(points.size());
     for (const auto& p : points) cells.push_back(cell_of(p));
@@ -81,8 +81,8 @@ class DepthBuffer {
 
   Cell cell_of(const Eigen::Vector3f& p) const {
     const float flat = std::sqrt(p.x() * p.x() + p.y() * p.y());
-    return {angle_cell(approx_atan2(p.y(), p.x()), 0.0, cell_, [&] { return std::atan2(p.y(), p.x()); }),
-            angle_cell(approx_atan2(p.z(), flat), 0.0, cell_, [&] { return std::atan2(p.z(), std::hypot(p.x(), p.y())); })};
+    return {cells_.of(approx_atan2(p.y(), p.x()), 0.0, [&] { return std::atan2(p.y(), p.x()); }),
+            cells_.of(approx_atan2(p.z(), flat), 0.0, [&] { return std::atan2(p.z(), std::hypot(p.x(), p.y())); })};
   }
   static std::int64_t key(const Cell& c) { return c.first * 2000003 + c.second; }
   std::size_t slot(const Cell& c) const {
@@ -99,6 +99,7 @@ class DepthBuffer {
   }
 
   double cell_;
+  AngleCells cells_;
   Cell lo_{std::numeric_limits<std::int64_t>::max(), std::numeric_limits<std::int64_t>::max()};
   Cell hi_{std::numeric_limits<std::int64_t>::min(), std::numeric_limits<std::int64_t>::min()};
   bool table_ = false;

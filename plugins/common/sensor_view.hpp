@@ -51,6 +51,7 @@ class SensorView {
   SensorView(const std::vector<Eigen::Vector3f>& points, const std::vector<Cone>& cones, double cell_rad = 0.25 * M_PI / 180,
              double line_gap_rad = 4 * M_PI / 180, int threads = 1)
       : cell_(cell_rad),
+        cells_(cell_rad),
         gap_cells_(static_cast<int>(std::ceil(line_gap_rad / cell_rad))),
         azimuths_(static_cast<int>(std::ceil(2 * M_PI / cell_rad))),
         elevations_(static_cast<int>(std::ceil(M_PI / cell_rad)) + 1) {
@@ -200,16 +201,17 @@ class SensorView {
   }
   // floor((atan2f + offset) / cell) as before, atan2f called only near a cell's edge (angle_cell.hpp).
   int azimuth_cell(const Eigen::Vector3f& p) const {
-    const int a = angle_cell(approx_atan2(p.y(), p.x()), M_PI, cell_, [&] { return std::atan2(p.y(), p.x()); });
+    const int a = cells_.of(approx_atan2(p.y(), p.x()), M_PI, [&] { return std::atan2(p.y(), p.x()); });
     return std::clamp(a, 0, azimuths_ - 1);
   }
   int elevation_cell(const Eigen::Vector3f& p) const {
-    const int e = angle_cell(approx_atan2(p.z(), std::sqrt(p.x() * p.x() + p.y() * p.y())), M_PI / 2, cell_,
-                             [&] { return std::atan2(p.z(), std::hypot(p.x(), p.y())); });
+    const int e = cells_.of(approx_atan2(p.z(), std::sqrt(p.x() * p.x() + p.y() * p.y())), M_PI / 2,
+                            [&] { return std::atan2(p.z(), std::hypot(p.x(), p.y())); });
     return std::clamp(e, 0, elevations_ - 1);
   }
 
   double cell_;
+  AngleCells cells_;
   int gap_cells_, azimuths_, elevations_;
   int lowest_ = 0, highest_ = 0;
   int first_column_ = 0, width_ = 0, first_row_ = 0, height_ = 0;  // the window of cells stored

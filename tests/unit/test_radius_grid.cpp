@@ -139,6 +139,9 @@ TEST(AngleCell, ThePolynomialDecidesOnlyCellsAtanfWouldGiveToo) {
     worst = std::max(worst, static_cast<double>(std::abs(approx_atan2(y, x) - exact)));
     const int reference = static_cast<int>(std::floor((static_cast<double>(exact) + M_PI) / cell));
     differ += angle_cell(approx_atan2(y, x), M_PI, cell, [&] { return std::atan2(y, x); }) != reference;
+    // From zero, as the model's depth buffer bins: negative cells too.
+    const int from_zero = static_cast<int>(std::floor(static_cast<double>(exact) / cell));
+    differ += angle_cell(approx_atan2(y, x), 0.0, cell, [&] { return std::atan2(y, x); }) != from_zero;
   };
   for (int k = 0; k < 2000000; ++k) check(any(rng), any(rng));
   // Right at the cells' edges, a float step either side.
