@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <numeric>
 #include <utility>
@@ -128,16 +129,27 @@ class RadiusGrid {
   // The neighbours of `q` within `radius_m`, sorted as FLANN sorts them
   // (by squared distance, then index). `scratch` is the caller's, one per
   // thread: a thread_local here would cost a call into the loader for
-  // every query (this is a plugin library, opened at run time).
-  using Scratch = std::vector<std::pair<float, int>>;
+  // every query (this is a plugin library, opened at run time). A squared
+  // distance is never negative, so its bits order as it does: each
+  // neighbour is one 64-bit key (distance bits, then index), and the sort
+  // compares integers.
+  using Scratch = std::vector<std::uint64_t>;
   void within(const Eigen::Vector3f& q, double radius_m, std::vector<int>& indices, std::vector<float>& squared,
               Scratch& scratch) const {
     scratch.clear();
-    visit_within(q, radius_m, [&](int i, float d) { scratch.emplace_back(d, i); });
+    visit_within(q, radius_m, [&](int i, float d) {
+      std::uint32_t bits;
+      std::memcpy(&bits, &d, sizeof bits);
+      scratch.push_back(static_cast<std::uint64_t>(bits) << 32 | static_cast<std::uint32_t>(i));
+    });
     std::sort(scratch.begin(), scratch.end());
     indices.resize(scratch.size());
     squared.resize(scratch.size());
-    for (std::size_t k = 0; k < scratch.size(); ++k) squared[k] = scratch[k].first, indices[k] = scratch[k].second;
+    for (std::size_t k = 0; k < scratch.size(); ++k) {
+      const std::uint32_t bits = static_cast<std::uint32_t>(scratch[k] >> 32);
+      std::memcpy(&squared[k], &bits, sizeof bits);
+      indices[k] = static_cast<int>(static_cast<std::uint32_t>(scratch[k]));
+    }
   }
   void within(const Eigen::Vector3f& q, double radius_m, std::vector<int>& indices, std::vector<float>& squared) const {
     Scratch scratch;
