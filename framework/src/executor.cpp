@@ -2,9 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
-#include <condition_variable>
 #include <exception>
-#include <mutex>
 #include <sys/stat.h>
 #include <thread>
 
@@ -186,82 +184,25 @@ void Executor::run_pass(int pass, PassResult& result, const PassResult* previous
   const std::size_t n = graph_->nodes.size();
   result.outputs.assign(n, {});
   result.runs.assign(n, {});
-
-  std::vector<std::vector<std::size_t>> successors(n);
-  std::vector<std::size_t> waiting(n, 0);
-  for (const auto& edge : graph_->edges) {
-    if (edge.feedback) continue;
-    successors[edge.from_node].push_back(edge.to_node);
-    ++waiting[edge.to_node];
-  }
-  // Rank in topological order: ready nodes start in that order, and the
-  // failure reported is the earliest one, whatever the thread count.
-  std::vector<std::size_t> rank(n);
-  for (std::size_t i = 0; i < graph_->order.size(); ++i) rank[graph_->order[i]] = i;
-  auto by_rank = [&](std::size_t a, std::size_t b) { return rank[a] > rank[b]; };
-
-  std::mutex mutex;
-  std::condition_variable changed;
-  std::vector<std::size_t> ready;  // heap by rank
-  for (std::size_t i = 0; i < n; ++i)
-    if (waiting[i] == 0) ready.push_back(i);
-  std::make_heap(ready.begin(), ready.end(), by_rank);
-  std::size_t running = 0, finished = 0;
-  bool failed = false;
-  std::size_t failed_rank = n;
-  std::string failure;
-
-  auto worker = [&]() {
-    std::unique_lock<std::mutex> lock(mutex);
-    while (true) {
-      changed.wait(lock, [&] { return !ready.empty() || finished == n || failed || running == 0; });
-      if (failed || ready.empty()) return;
-      std::pop_heap(ready.begin(), ready.end(), by_rank);
-      const std::size_t index = ready.back();
-      ready.pop_back();
-      ++running;
-      lock.unlock();
-      std::string error;
-      try {
-        run_node(index, pass, result, previous, options);
-      } catch (const std::exception& e) {
-        error = e.what();
-      } catch (...) {
-        error = "unknown exception";
-      }
-      lock.lock();
-      --running;
-      ++finished;
-      if (!error.empty()) {
-        if (rank[index] < failed_rank) {
-          failed_rank = rank[index];
-          const auto& node = graph_->nodes[index];
-          failure = graph_->file + ": node '" + node.id + "' (" + node.type->contract.type_name + ") failed in pass " +
-                    std::to_string(pass) + ": " + error;
-        }
-        failed = true;
-      } else {
-        if (options.on_node_done) options.on_node_done(result.runs[index]);
-        for (std::size_t s : successors[index]) {
-          if (--waiting[s] == 0) {
-            ready.push_back(s);
-            std::push_heap(ready.begin(), ready.end(), by_rank);
-          }
-        }
-      }
-      changed.notify_all();
+  // One node at a time, in topological order, each given every worker for
+  // its own work (ProcessContext::threads). Independent nodes run at once
+  // used to share the workers: a chain like ladder.yaml's then ran slower
+  // on two threads than on one (two nodes splitting their work over two
+  // workers each, on two cores, and the chain moving between cores).
+  for (std::size_t index : graph_->order) {
+    try {
+      run_node(index, pass, result, previous, options);
+    } catch (const std::exception& e) {
+      const auto& node = graph_->nodes[index];
+      throw RunError(graph_->file + ": node '" + node.id + "' (" + node.type->contract.type_name + ") failed in pass " +
+                     std::to_string(pass) + ": " + e.what());
+    } catch (...) {
+      const auto& node = graph_->nodes[index];
+      throw RunError(graph_->file + ": node '" + node.id + "' (" + node.type->contract.type_name + ") failed in pass " +
+                     std::to_string(pass) + ": unknown exception");
     }
-  };
-
-  const int threads = std::min<int>(effective_thread_count(options.threads), std::max<std::size_t>(1, n));
-  if (threads == 1) {
-    worker();
-  } else {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-    for (auto& thread : pool) thread.join();
+    if (options.on_node_done) options.on_node_done(result.runs[index]);
   }
-  if (failed) throw RunError(failure);
 }
 
 RunResult Executor::run(const RunOptions& options) {

@@ -1,7 +1,7 @@
 // Runs a validated graph for its number of passes.
 //
-// Within a pass, nodes run in topological order of the forward edges; nodes
-// with no path between them may run at once on up to `threads` workers. A
+// Within a pass, nodes run one at a time in topological order of the
+// forward edges, each splitting its own work over up to `threads` workers. A
 // feedback edge delivers, in pass k+1, the value its source produced in pass
 // k (in pass 1, its first-pass value). Nodes must be pure functions of their
 // inputs and parameters (random ones take a seed), so results are the same
@@ -56,7 +56,7 @@ struct LADDERFLOW_API RunResult {
 
 struct RunOptions {
   int threads = 0;  // 0: all cores
-  // Called after each node, from the thread that ran it, one call at a time.
+  // Called after each node, from the thread that runs the graph.
   std::function<void(const NodeRun&)> on_node_done;
   // Nodes (by index) whose outputs are given instead of computed: an
   // in-memory scan in place of the node that reads the scan file. Every
