@@ -257,7 +257,8 @@ class RemovePlanes : public Node {
   static std::vector<int> remaining_within(const PointCloud& cloud, const Eigen::Vector4d& plane, const std::vector<int>& alive,
                                            double distance, double face_on_distance, int threads) {
     const std::size_t n = alive.size();
-    const std::size_t parts = static_cast<std::size_t>(std::max(1, threads));
+    // A worker is worth starting for a large part only (tens of microseconds each).
+    const std::size_t parts = std::min<std::size_t>(static_cast<std::size_t>(std::max(1, threads)), std::max<std::size_t>(1, n / 50000));
     const bool face_on = face_on_distance > distance;
     const double beyond_face_on = face_on_distance * (1 + 1e-6);
     std::vector<std::vector<int>> found(parts);
