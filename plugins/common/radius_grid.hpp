@@ -156,6 +156,77 @@ class RadiusGrid {
     within(q, radius_m, indices, squared, scratch);
   }
 
+  // within() for every point the grid was made from, as visit(point,
+  // neighbours), each point's list FLANN's (the same as within() gives),
+  // on `threads` workers (each a run of columns). The points are taken
+  // column by column, each column from the bottom up, so where each
+  // neighbouring column's points within reach begin and end only moves up:
+  // no binary search per query. Points that are not finite get no
+  // neighbours.
+  template <class Visit>
+  void sweep_neighbourhoods(std::size_t n, double radius_m, int threads, Visit&& visit) const {
+    std::vector<char> in_grid(n, 0);
+    for (std::uint32_t i : index_) in_grid[i] = 1;
+    const std::vector<int> none;
+    for (std::size_t i = 0; i < n; ++i)
+      if (!in_grid[i]) visit(i, none);
+    if (index_.empty()) return;
+    const int reach = radius_m * 1.01 <= cell_ ? 1 : static_cast<int>(std::ceil(radius_m * 1.01 / cell_));
+    const float limit = static_cast<float>(radius_m * radius_m);
+    const std::size_t columns = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
+    // Parts of about equal point counts, whole columns each.
+    const std::size_t parts = static_cast<std::size_t>(std::max(1, threads));
+    std::vector<std::size_t> first_column(parts + 1, columns);
+    first_column[0] = 0;
+    for (std::size_t part = 1, c = 0; part < parts; ++part) {
+      const std::size_t target = index_.size() * part / parts;
+      while (c < columns && start_[c] < target) ++c;
+      first_column[part] = c;
+    }
+    parallel_tasks(parts, threads, [&](std::size_t part) {
+      std::vector<int> near;
+      std::vector<float> squared;
+      Scratch scratch;
+      struct Run {
+        std::size_t begin, end, lo, hi;
+      };
+      std::vector<Run> around;
+      for (std::size_t c = first_column[part]; c < first_column[part + 1]; ++c) {
+        if (start_[c] == start_[c + 1]) continue;
+        const int cx = static_cast<int>(c / static_cast<std::size_t>(ny_)), cy = static_cast<int>(c % static_cast<std::size_t>(ny_));
+        around.clear();
+        for (int x = std::max(0, cx - reach); x <= std::min(nx_ - 1, cx + reach); ++x)
+          for (int y = std::max(0, cy - reach); y <= std::min(ny_ - 1, cy + reach); ++y) {
+            const std::size_t other = column_of(x, y);
+            around.push_back({start_[other], start_[other + 1], start_[other], start_[other]});
+          }
+        for (std::size_t k = start_[c]; k < start_[c + 1]; ++k) {
+          const int cz = zc_[k];
+          const Eigen::Vector3f q(x_[k], y_[k], z_[k]);
+          scratch.clear();
+          const auto keep = [&](std::size_t j, float d) {
+            if (d < limit) {
+              std::uint32_t bits;
+              std::memcpy(&bits, &d, sizeof bits);
+              scratch.push_back(static_cast<std::uint64_t>(bits) << 32 | index_[j]);
+            }
+            return false;
+          };
+          for (Run& run : around) {
+            while (run.lo < run.end && zc_[run.lo] < cz - reach) ++run.lo;
+            if (run.hi < run.lo) run.hi = run.lo;
+            while (run.hi < run.end && zc_[run.hi] <= cz + reach) ++run.hi;
+            scan_run(q, run.lo, run.hi, limit, keep);
+          }
+          std::sort(scratch.begin(), scratch.end());
+          near.resize(scratch.size());
+          for (std::size_t m = 0; m < scratch.size(); ++m) near[m] = static_cast<int>(static_cast<std::uint32_t>(scratch[m]));
+          visit(static_cast<std::size_t>(index_[k]), near);
+        }
+      }
+    });
+  }
+
  private:
   // Calls look(k, squared distance) for every point in the cells that
   // `radius_m` reaches around `q` (k: its place in the grid's order) whose
@@ -245,15 +316,7 @@ class RadiusGrid {
 template <class Visit>
 void visit_neighbourhoods(const std::vector<Eigen::Vector3f>& points, double radius_m, int threads, Visit&& visit) {
   const RadiusGrid grid(points, radius_m);
-  parallel_ranges(points.size(), threads, [&](std::size_t begin, std::size_t end) {
-    std::vector<int> near;
-    std::vector<float> squared;
-    RadiusGrid::Scratch scratch;
-    for (std::size_t i = begin; i < end; ++i) {
-      grid.within(points[i], radius_m, near, squared, scratch);
-      visit(i, near);
-    }
-  });
+  grid.sweep_neighbourhoods(points.size(), radius_m, threads, visit);
 }
 
 }  // namespace ladderflow

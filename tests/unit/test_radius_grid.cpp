@@ -185,3 +185,26 @@ TEST(RadiusGrid, LaterVisitsMeetEveryPairOnce) {
   EXPECT_EQ(later, all);
   EXPECT_EQ(visits, all.size());
 }
+
+// visit_neighbourhoods sweeps the grid column by column: every point's list
+// is still within()'s (FLANN's, in its order), for any thread count, and a
+// point that is not finite gets none.
+TEST(RadiusGrid, SweptNeighbourhoodsAreWithinsLists) {
+  PointCloud cloud;
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<float> u(-1, 1);
+  for (int i = 0; i < 4000; ++i) cloud.points.emplace_back(u(rng), 0.5f * u(rng), 2.0f * u(rng));
+  cloud.points.insert(cloud.points.begin() + 100, Eigen::Vector3f(std::nanf(""), 0.f, 0.f));
+  for (double radius : {0.03, 0.1, 0.25}) {
+    const RadiusGrid grid(cloud.points, radius);
+    std::vector<std::vector<int>> expected(cloud.size());
+    std::vector<float> squared;
+    for (std::size_t i = 0; i < cloud.size(); ++i) grid.within(cloud.points[i], radius, expected[i], squared);
+    for (int threads : {1, 3}) {
+      std::vector<std::vector<int>> swept(cloud.size(), std::vector<int>{-1});
+      visit_neighbourhoods(cloud.points, radius, threads, [&](std::size_t i, const std::vector<int>& near) { swept[i] = near; });
+      EXPECT_EQ(swept, expected) << radius << " " << threads;
+    }
+    EXPECT_TRUE(expected[100].empty());
+  }
+}
