@@ -10,6 +10,10 @@
 // than the squared radius (as float, as PCL passes it), and sorted results
 // are by distance then index, as FLANN sorts them. A test checks the lists
 // against FlannSearch (tests/unit/test_radius_grid.cpp).
+//
+// A column's points within reach lie side by side, so their distances are
+// computed four at a time; the neighbourhoods of every point of the grid
+// are found sweeping it column by column (sweep_neighbourhoods).
 #pragma once
 
 #include <Eigen/Core>
@@ -137,11 +141,7 @@ class RadiusGrid {
   void within(const Eigen::Vector3f& q, double radius_m, std::vector<int>& indices, std::vector<float>& squared,
               Scratch& scratch) const {
     scratch.clear();
-    visit_within(q, radius_m, [&](int i, float d) {
-      std::uint32_t bits;
-      std::memcpy(&bits, &d, sizeof bits);
-      scratch.push_back(static_cast<std::uint64_t>(bits) << 32 | static_cast<std::uint32_t>(i));
-    });
+    visit_within(q, radius_m, [&](int i, float d) { scratch.push_back(neighbour_key(d, static_cast<std::uint32_t>(i))); });
     std::sort(scratch.begin(), scratch.end());
     indices.resize(scratch.size());
     squared.resize(scratch.size());
@@ -150,6 +150,11 @@ class RadiusGrid {
       std::memcpy(&squared[k], &bits, sizeof bits);
       indices[k] = static_cast<int>(static_cast<std::uint32_t>(scratch[k]));
     }
+  }
+  static std::uint64_t neighbour_key(float squared, std::uint32_t index) {
+    std::uint32_t bits;
+    std::memcpy(&bits, &squared, sizeof bits);
+    return static_cast<std::uint64_t>(bits) << 32 | index;
   }
   void within(const Eigen::Vector3f& q, double radius_m, std::vector<int>& indices, std::vector<float>& squared) const {
     Scratch scratch;
@@ -205,11 +210,7 @@ class RadiusGrid {
           const Eigen::Vector3f q(x_[k], y_[k], z_[k]);
           scratch.clear();
           const auto keep = [&](std::size_t j, float d) {
-            if (d < limit) {
-              std::uint32_t bits;
-              std::memcpy(&bits, &d, sizeof bits);
-              scratch.push_back(static_cast<std::uint64_t>(bits) << 32 | index_[j]);
-            }
+            if (d < limit) scratch.push_back(neighbour_key(d, index_[j]));
             return false;
           };
           for (Run& run : around) {
