@@ -253,7 +253,9 @@ class RemovePlanes : public Node {
   // (each part in order, parts in order). Face on, within
   // `face_on_distance` times the cosine of incidence: off * |p| <=
   // face_on * |n.p|, which |n.p| <= |p| rules out (without the square
-  // root) once off exceeds face_on by more than rounding can move either.
+  // root) once off exceeds face_on by more than rounding can move either,
+  // for a finite p other than the origin (there both sides are 0, or
+  // infinite, and the test passes).
   static std::vector<int> remaining_within(const PointCloud& cloud, const Eigen::Vector4d& plane, const std::vector<int>& alive,
                                            double distance, double face_on_distance, int threads) {
     const std::size_t n = alive.size();
@@ -267,8 +269,8 @@ class RemovePlanes : public Node {
         const int i = alive[k];
         const Eigen::Vector3d p = cloud.points[static_cast<std::size_t>(i)].cast<double>();
         const double off = std::abs(plane.head<3>().dot(p) + plane[3]);
-        if (off <= distance ||
-            (face_on && off <= beyond_face_on && off * p.norm() <= face_on_distance * std::abs(plane.head<3>().dot(p))))
+        const bool ruled_out = off > beyond_face_on && p.squaredNorm() > 0 && p.allFinite();
+        if (off <= distance || (face_on && !ruled_out && off * p.norm() <= face_on_distance * std::abs(plane.head<3>().dot(p))))
           found[part].push_back(i);
       }
     });

@@ -177,6 +177,27 @@ TEST(RemovePlanes, AlongTheBeamsRemovesTheFloorUnderTheSensor) {
   EXPECT_LT(left_near(true), under / 200) << "of " << under;
 }
 
+// Returns at the origin (how some drivers write "no return") pass the
+// face-on test of every plane (0 <= 0): they go with the floor, as before
+// the test learnt to skip its square root.
+TEST(RemovePlanes, AlongTheBeamsTakesReturnsAtTheOriginWithThePlane) {
+  PointCloud cloud;
+  std::mt19937 rng(5);
+  std::normal_distribution<double> noise(0.0, 0.02);
+  for (double r = 0.3; r < 5.0; r += 0.04)
+    for (double a = 0; a < 2 * M_PI; a += 0.04 / r) {
+      const Eigen::Vector3d on_floor(r * std::cos(a), r * std::sin(a), -1.2);
+      cloud.points.push_back((on_floor * (1 + noise(rng) / on_floor.norm())).cast<float>());
+    }
+  for (int k = 0; k < 5; ++k) cloud.points.emplace_back(0.f, 0.f, 0.f);
+  Params params;
+  params.set("noise_adaptive", true);
+  params.set("along_beams", true);
+  const auto out = run("filters.remove_planes", params, {{"in", Value::of(cloud)}});
+  ASSERT_EQ(out.at("planes").get<std::int64_t>(), 1);
+  for (const auto& p : out.at("out").get<PointCloud>().points) EXPECT_NE(p, Eigen::Vector3f::Zero());
+}
+
 // A band of a tall ladder in view, no floor known, the start 12 cm up its
 // rails: the rails fit at every height, so ICP alone keeps the rungs 12 cm
 // off (its correspondences are shorter than the gap); the rung phase
