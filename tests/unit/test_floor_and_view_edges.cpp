@@ -39,6 +39,20 @@ void add_level_square(PointCloud& cloud, double cx, double cy, double side, doub
     for (double y = -side / 2; y <= side / 2; y += 0.02) cloud.points.emplace_back(cx + x, cy + y, z);
 }
 
+// A floor 1.2 m under a sensor, out to `max_r`, `step` apart, with range
+// noise of `sigma` along the beams.
+PointCloud floor_under_sensor(double max_r, double step, double sigma, unsigned seed) {
+  PointCloud cloud;
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0.0, sigma);
+  for (double r = 0.3; r < max_r; r += step)
+    for (double a = 0; a < 2 * M_PI; a += step / r) {
+      const Eigen::Vector3d on_floor(r * std::cos(a), r * std::sin(a), -1.2);
+      cloud.points.push_back((on_floor * (1 + noise(rng) / on_floor.norm())).cast<float>());
+    }
+  return cloud;
+}
+
 }  // namespace
 
 TEST(GravityFrame, ALevelPlaneWithReturnsUnderItIsNotTheFloor) {
@@ -153,14 +167,7 @@ TEST(SensorView, ConesKeepTheReturnsOfEachAndNoOther) {
 // graze it and spread little, and one plane distance fits neither. Left
 // near a ladder's foot, they made its cluster a floor patch.
 TEST(RemovePlanes, AlongTheBeamsRemovesTheFloorUnderTheSensor) {
-  PointCloud cloud;
-  std::mt19937 rng(3);
-  std::normal_distribution<double> noise(0.0, 0.03);
-  for (double r = 0.3; r < 6.0; r += 0.03)
-    for (double a = 0; a < 2 * M_PI; a += 0.03 / r) {
-      const Eigen::Vector3d on_floor(r * std::cos(a), r * std::sin(a), -1.2);
-      cloud.points.push_back((on_floor * (1 + noise(rng) / on_floor.norm())).cast<float>());
-    }
+  const PointCloud cloud = floor_under_sensor(6.0, 0.03, 0.03, 3);
   const auto left_near = [&](bool along_beams) {
     Params params;
     params.set("noise_adaptive", true);
@@ -181,14 +188,7 @@ TEST(RemovePlanes, AlongTheBeamsRemovesTheFloorUnderTheSensor) {
 // face-on test of every plane (0 <= 0): they go with the floor, as before
 // the test learnt to skip its square root.
 TEST(RemovePlanes, AlongTheBeamsTakesReturnsAtTheOriginWithThePlane) {
-  PointCloud cloud;
-  std::mt19937 rng(5);
-  std::normal_distribution<double> noise(0.0, 0.02);
-  for (double r = 0.3; r < 5.0; r += 0.04)
-    for (double a = 0; a < 2 * M_PI; a += 0.04 / r) {
-      const Eigen::Vector3d on_floor(r * std::cos(a), r * std::sin(a), -1.2);
-      cloud.points.push_back((on_floor * (1 + noise(rng) / on_floor.norm())).cast<float>());
-    }
+  PointCloud cloud = floor_under_sensor(5.0, 0.04, 0.02, 5);
   for (int k = 0; k < 5; ++k) cloud.points.emplace_back(0.f, 0.f, 0.f);
   Params params;
   params.set("noise_adaptive", true);
