@@ -176,7 +176,7 @@ class RadiusGrid {
     for (std::size_t i = 0; i < n; ++i)
       if (!in_grid[i]) visit(i, none);
     if (index_.empty()) return;
-    const int reach = radius_m * 1.01 <= cell_ ? 1 : static_cast<int>(std::ceil(radius_m * 1.01 / cell_));
+    const int reach = reach_of(radius_m);
     const float limit = static_cast<float>(radius_m * radius_m);
     const std::size_t columns = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
     // Parts of about equal point counts, whole columns each.
@@ -239,8 +239,7 @@ class RadiusGrid {
   template <class Look>
   void scan(const Eigen::Vector3f& q, double radius_m, float bound, Look&& look, std::size_t from = 0) const {
     if (index_.empty() || !q.allFinite()) return;
-    // Cells within reach: one each way for the radius the grid was made for.
-    const int reach = radius_m * 1.01 <= cell_ ? 1 : static_cast<int>(std::ceil(radius_m * 1.01 / cell_));
+    const int reach = reach_of(radius_m);
     const int cx = cell(q.x(), lo_.x(), nx_ + reach), cy = cell(q.y(), lo_.y(), ny_ + reach);
     const int cz = z_cell(q.z());
     for (int x = std::max(0, cx - reach); x <= std::min(nx_ - 1, cx + reach); ++x)
@@ -289,6 +288,11 @@ class RadiusGrid {
       if (d <= bound && look(k, d)) return true;
     }
     return false;
+  }
+
+  // Cells within reach each way: one for the radius the grid was made for.
+  int reach_of(double radius_m) const {
+    return radius_m * 1.01 <= cell_ ? 1 : static_cast<int>(std::ceil(radius_m * 1.01 / cell_));
   }
 
   // Clamped far outside the table (the int must not overflow): a query
