@@ -9,7 +9,7 @@ packages=(
   cmake ninja-build g++ pkg-config
   libpcl-dev libeigen3-dev libboost-dev libboost-filesystem-dev
   libyaml-cpp-dev nlohmann-json3-dev libcairo2-dev
-  libgtest-dev libbenchmark-dev
+  libgtest-dev libbenchmark-dev hyperfine
   python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest
 )
 missing=()
