@@ -306,5 +306,10 @@ TEST(LadderAxis, GridAndFlannSearchGiveTheSameHypothesis) {
   EXPECT_NEAR(a.at("pose").get<Pose>().matrix(0, 3), 3.0, 0.1);
   Params bad;
   bad.set("search", std::string("octree"));
-  EXPECT_THROW(run("registration.ladder_axis", bad, inputs), std::exception);
+  try {
+    run("registration.ladder_axis", bad, inputs);
+    ADD_FAILURE() << "expected an error";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("search must be grid or flann, not 'octree'"), std::string::npos) << e.what();
+  }
 }

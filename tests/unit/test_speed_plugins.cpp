@@ -46,7 +46,12 @@ TEST(VoxelGridMethods, OwnGivesPclsPointsBitForBit) {
   }
   Params bad;
   bad.set("method", std::string("octree"));
-  EXPECT_THROW(run("filters.voxel_grid", bad, {{"in", Value::of(cloud)}}), std::exception);
+  try {
+    run("filters.voxel_grid", bad, {{"in", Value::of(cloud)}});
+    ADD_FAILURE() << "expected an error";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("method must be own, scan_order or pcl, not 'octree'"), std::string::npos) << e.what();
+  }
 }
 
 // scan_order: PCL's voxels in PCL's order, each centroid the mean of the
