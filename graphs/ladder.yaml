@@ -96,9 +96,9 @@ nodes:
     params: {distances_m: "${refine_distances_m}", iterations: 5, max_source_points: 1000, upright_short_views_deg: 5, rung_phase_search: true, wall_yaw: true}
   - id: describe                 # rungs, pitch, width, lean, foot, face normal: for the climbing planner
     type: geometry.ladder_description
-  - id: verify
+  - id: verify                   # a pose the rails' ends in view put whole rung pitches off is moved there and judged again
     type: verification.model_coverage
-    params: {inlier_m: 0.03, min_coverage: "${min_coverage}", coverage_sigmas: 2, min_coverage_partial: 0.65}
+    params: {inlier_m: 0.03, min_coverage: "${min_coverage}", coverage_sigmas: 2, min_coverage_partial: 0.65, max_origin_steps: 12}
   - id: to_sensor                # T_sensor_model = T_sensor_level * T_level_model
     type: geometry.compose_poses
   - id: rough_to_sensor
@@ -114,6 +114,7 @@ edges:
   - planes.out -> nonplanar.in
   - veil.surface -> nonplanar.surface
   - planes.noise_sigma_m -> nonplanar.noise_sigma
+  - planes.noise_sigma_m -> hypotheses.noise_sigma
   - nonplanar.out -> patches.in
   - patches.out -> noise.in
   - scan.out -> patches.view
@@ -144,7 +145,7 @@ edges:
   - planes.floor_z_m -> floor.preferred
   - level.floor_z_m -> floor.fallback
   - level.sensor_from_level -> to_sensor.a
-  - refine.pose -> to_sensor.b
+  - verify.pose -> to_sensor.b
   - level.sensor_from_level -> rough_to_sensor.a
   - hypotheses.pose -> rough_to_sensor.b
   - model.model -> describe.model
@@ -153,8 +154,8 @@ edges:
   # The feedback edges: pass 2's box and starting pose come from pass 1.
   # Over a sequence of scans (ladderflow track), a confirmed pose is also
   # the next scan's first-pass box and start (next_scan_if).
-  - {from: refine.pose, to: roi.pose, feedback: true, initial: null, next_scan_if: verify.found}
-  - {from: refine.pose, to: start.preferred, feedback: true, initial: null, next_scan_if: verify.found}
+  - {from: verify.pose, to: roi.pose, feedback: true, initial: null, next_scan_if: verify.found}
+  - {from: verify.pose, to: start.preferred, feedback: true, initial: null, next_scan_if: verify.found}
 
 # A scan with a prior from the last one: one fine pass at the prior, and
 # the global search (the crop, the 3 cm voxels, the planes, the candidate

@@ -76,6 +76,9 @@ class LadderAxis : public Node {
     c.optional_input("planar", PortType::Cloud,
                      "more candidates, clustered on their own: the points of the planes plane removal kept "
                      "(a ladder whose cluster touches clutter is still alone on its plane)");
+    c.optional_input("noise_sigma", PortType::Scalar,
+                     "measured range noise (filters.remove_planes): a short face may be thicker by 3.3 sigma, in "
+                     "quadrature (NaN: none)");
     c.optional_input("attached", PortType::Cloud,
                      "points of clusters too thick or wide for a ladder (filters.remove_large_clusters' removed_points): "
                      "each is split along its planes, where a ladder bolted to a wall lies apart from it");
@@ -137,18 +140,35 @@ class LadderAxis : public Node {
     // A ladder seen close up shows only part of its height.
     const double min_height = std::min(min_height_fraction_ * size.height, min_height_m_);
     const double max_face_thickness = 2 * size.depth + 0.05;
+    // Range noise thickens a face seen face on: both 90th percentiles of
+    // it (3.3 sigma) are added to the ladder's own depth, in quadrature.
+    const double noise_sigma = context.has_input("noise_sigma") ? context.input<double>("noise_sigma") : std::nan("");
+    const double noisy_face_thickness =
+        std::isfinite(noise_sigma) ? std::hypot(max_face_thickness, 3.3 * noise_sigma) : max_face_thickness;
+    const auto reads_as_ladder = [&](const Upright& u) {
+      return u.width() <= 0.5 * size.width || std::abs(u.width() - size.width) <= width_tolerance_ * size.width;
+    };
     // An upright cluster tall enough, or else a short view of a ladder's
     // face. Faces are kept apart until the splitting below is done, so they
     // change neither what is split nor its seeds.
     std::vector<Upright> faces;
     const auto keep_upright = [&](const PointCloud& source, std::vector<int> indices, std::vector<Upright>& into) {
       const PointShape shape = point_shape(source.points, indices);  // one covariance for both readings
-      if (auto u = upright_cluster(source, indices, max_lean_, &shape); u && u->height() >= min_height)
-        return into.push_back(std::move(*u));
+      bool tall = false;
+      if (auto u = upright_cluster(source, indices, max_lean_, &shape); u && u->height() >= min_height) {
+        // A band cut from a fixed ladder by a tilted field of view is a
+        // slanted parallelogram: read along its long axis it is too wide
+        // for the model, read with the rails nearest to up (its face) it
+        // is the ladder. Both readings are kept.
+        const bool as_ladder = reads_as_ladder(*u);
+        into.push_back(std::move(*u));
+        if (as_ladder) return;
+        tall = true;
+      }
       if (min_face_height_ <= 0) return;
-      if (auto f = face_cluster(source, indices, shape, max_lean_, max_face_thickness);
-          f && f->height() >= min_face_height_ && f->height() < min_height && f->width() > 0.5 * size.width &&
-          face_fill(*f, 0.04) <= max_face_fill_)
+      if (auto f = face_cluster(source, indices, shape, max_lean_, noisy_face_thickness);
+          f && f->height() >= min_face_height_ && (tall || f->height() < min_height) && f->width() > 0.5 * size.width &&
+          reads_as_ladder(*f) && face_fill(*f, 0.04) <= max_face_fill_)
         faces.push_back(std::move(*f));
     };
     std::vector<Upright> uprights;

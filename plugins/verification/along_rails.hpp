@@ -18,6 +18,7 @@ struct Judgement {
   std::size_t holes = 0, holes_filled = 0, holes_self_hidden = 0, holes_unseen = 0;
   std::size_t ends = 0, ends_filled = 0;
   std::size_t ends_below = 0, ends_above = 0;  // of `ends`, those under the rails' feet and over their tops
+  std::size_t ends_below_filled = 0, ends_above_filled = 0;
   double coverage() const { return expected ? static_cast<double>(confirmed) / static_cast<double>(expected) : 0.0; }
   double occupancy(std::size_t min_holes) const {
     return holes >= min_holes ? static_cast<double>(holes_filled) / static_cast<double>(holes) : 0.0;
@@ -58,6 +59,7 @@ struct ShiftVerdict {
   bool refused = false;
   std::string reason;  // appended to the verification's reason
   std::string origin;  // the result's `origin` (JSON)
+  int move = 0;        // contradicted: -1 or 1, the direction along the rails of the pose that fits better
 };
 
 inline ShiftVerdict judge_shifts(const Shifts& s) {
@@ -94,7 +96,10 @@ inline ShiftVerdict judge_shifts(const Shifts& s) {
     if (s.fit_side[k] > best_side) best_side = s.fit_side[k], best_offset = kSideOffsets[k];
   fits += ", \"fit_side\": " + fixed(best_side);
   const std::string step = "\"step_m\": " + fixed(s.pitch);
-  if (best_side > s.fit + s.margin) {
+  // Of the two kinds of neighbour, the one that fits best says what is
+  // wrong: a pose whole pitches off along the rails fits worse a few
+  // centimetres aside too, but less so, as its rails' ends are then missed.
+  if (best_side > s.fit + s.margin && best_side > best_other) {
     v.refused = true;
     v.reason = "; the pose " + fixed(100 * std::abs(best_offset), 0) + " cm to the side fits better (" + fixed(best_side, 2) +
                " against " + fixed(s.fit, 2) + "): the fit across the rungs is not settled";
@@ -104,6 +109,7 @@ inline ShiftVerdict judge_shifts(const Shifts& s) {
     v.reason = "; the pose one rung pitch " + std::string(best_k < 0 ? "down" : "up") + " the rails fits better (" +
                fixed(best_other, 2) + " against " + fixed(s.fit, 2) + "): the origin along the rails is wrong";
     v.origin = "{\"along_rails\": \"contradicted\", " + step + ", " + fits + "}";
+    v.move = best_k;
   } else if (!settled) {
     const std::string from = s.on_floor ? "the floor: the ladder is taken to stand on it" : "the fit: nothing in view decides it";
     v.reason = "; origin along the rails ambiguous by " + fixed(s.pitch, 2) + " m (neither end of the rails in view), taken from " + from;

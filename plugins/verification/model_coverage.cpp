@@ -12,22 +12,23 @@
 // one pitch up and one down are judged too. Only the rails' ends tell them
 // apart: model points beyond the ladder's real ends find nothing, and the
 // rail seen past the model's ends fills samples placed there. When a
-// shifted pose fits clearly better, the pose is wrong and `found` is false;
-// when the scan cannot tell them apart (both ends out of view), the ladder
-// is found, and `origin` says the origin along the rails is ambiguous by
-// the pitch, and where it was taken from.
+// shifted pose fits clearly better, the pose is wrong: with
+// `max_origin_steps` it is moved a pitch that way and judged again, as it
+// is when the rail is seen going on past the model's foot or top (the
+// output `pose` is where it ends up), else `found` is false; when the scan
+// cannot tell them apart (both ends out of view), the ladder is found, and
+// `origin` says the origin along the rails is ambiguous by the pitch, and
+// where it was taken from.
 //
 //   - id: verify
 //     type: verification.model_coverage
-//     params: {inlier_m: 0.03, min_coverage: 0.5}
-//   edges: [level.out -> verify.view, planes.floor_z_m -> verify.floor_z]
+//     params: {inlier_m: 0.03, min_coverage: 0.5, max_origin_steps: 12}
+//   edges: [level.out -> verify.view, planes.floor_z_m -> verify.floor_z, verify.pose -> to_sensor.b]
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <memory>
-#include <optional>
 
 #include "../common/depth_buffer.hpp"
 #include "../common/ladder_dimensions.hpp"
@@ -38,6 +39,7 @@
 #include "../common/sensor_view.hpp"
 #include "../common/visible_model.hpp"
 #include "along_rails.hpp"
+#include "view_cones.hpp"
 #include "ladderflow/plugin.hpp"
 
 namespace ladderflow {
@@ -61,6 +63,8 @@ class ModelCoverage : public Node {
     c.output("score", PortType::Scalar, "coverage, 0 to 1");
     c.output("reason", PortType::String, "why the ladder was or was not accepted");
     c.output("origin", PortType::String, "JSON: whether the scan decides the origin along the rails, and by what step it is ambiguous");
+    c.output("pose", PortType::Pose,
+             "the pose judged: the input pose, or that moved by whole rung pitches along its rails (max_origin_steps)");
     c.real("inlier_m", 0.03, "a model point is confirmed by a scene point this close").range(1e-4, 1).with_unit("m");
     c.real("angular_step_deg", 0.6,
            "the sensor's coarsest angular step: far away its samples are sparser than inlier_m, so a model point "
@@ -92,6 +96,10 @@ class ModelCoverage : public Node {
     c.real("shift_margin", 0.05, "a shifted pose fitting better by more than this refuses the pose; within it, the "
            "origin along the rails is ambiguous").range(0, 1);
     c.integer("min_end_samples", 5, "fewer samples beyond the rails' ends in view do not judge them").range(1, 1e9);
+    c.integer("max_origin_steps", 0,
+              "where the pose a rung pitch down (or up) the rails fits better by shift_margin, or the rail is seen going "
+              "on past the model's foot (or top), move it a pitch that way and judge again, up to this many pitches in "
+              "one direction; 0: refuse a pose that fits worse than its neighbour").range(0, 1000);
     c.string("search", std::string("grid"),
              "grid or flann: how a scene point near a model point is looked for, in a grid that stops at the first "
              "one found or as FLANN's nearest neighbour (the same counts)");
@@ -116,6 +124,7 @@ class ModelCoverage : public Node {
     shift_check_ = p.boolean("shift_check");
     shift_margin_ = p.real("shift_margin");
     min_end_samples_ = static_cast<std::size_t>(p.integer("min_end_samples"));
+    max_origin_steps_ = static_cast<int>(p.integer("max_origin_steps"));
     const std::string search = p.string("search");
     if (search != "grid" && search != "flann") throw std::invalid_argument("search must be grid or flann, not '" + search + "'");
     search_ = search == "flann" ? PointsWithin::Search::flann : PointsWithin::Search::grid;
@@ -124,62 +133,80 @@ class ModelCoverage : public Node {
   void process(ProcessContext& context) override {
     const auto& model = context.input<PointCloud>("model");
     const auto& scene = context.input<PointCloud>("scene");
-    const Eigen::Matrix4d& pose = context.input<Pose>("pose").matrix;
-    std::string origin = "{\"along_rails\": \"not judged\"}";
-    auto finish = [&](bool found, double score, std::string reason) {
-      context.note(reason);
-      context.output("found", found);
-      context.output("score", score);
-      context.output("reason", std::move(reason));
-      context.output("origin", origin);
+    Eigen::Matrix4d pose = context.input<Pose>("pose").matrix;
+    auto finish = [&](const Assessment& a) {
+      context.note(a.reason);
+      context.output("found", a.found);
+      context.output("score", a.score);
+      context.output("reason", a.reason);
+      context.output("origin", a.origin);
+      Pose judged;
+      judged.matrix = pose;
+      context.output("pose", judged);
     };
     if (context.has_input("hypothesis") && !context.input<bool>("hypothesis"))
-      return finish(false, 0.0, "no ladder-shaped cluster in the scan");
-    if (scene.size() == 0) return finish(false, 0.0, "no scene points near the pose");
+      return finish({false, 0.0, "no ladder-shaped cluster in the scan"});
+    if (scene.size() == 0) return finish({false, 0.0, "no scene points near the pose"});
     const LadderDimensions dims = ladder_dimensions(model.points);
+    // Where the rails' ends in view say the pose is a pitch off along the
+    // rails (the pose a pitch that way fits better, or the rail is seen
+    // going on past the model's foot or top), it is moved there and judged
+    // again, one pitch at a time in the one direction, up to
+    // max_origin_steps.
+    int moved = 0;
+    for (;;) {
+      Assessment a = assess(context, model, scene, dims, pose);
+      if (a.move != 0 && moved != 0 && (a.move > 0) != (moved > 0)) {
+        // Back where it came from: the ends disagree (a ladder longer than the model, or a post beside its rail).
+        a.found = false;
+        a.score = std::min(a.score, 0.0);
+        a.reason += "; moved a pitch " + std::string(moved < 0 ? "down" : "up") + ", the rails' ends in view put it back: they "
+                    "do not tell where the ladder's ends are";
+        a.origin = "{\"along_rails\": \"contradicted\", \"step_m\": " + fixed(dims.pitch) + "}";
+      } else if (a.move != 0 && std::abs(moved) < max_origin_steps_) {
+        pose = shifted(pose, a.move * dims.pitch);
+        moved += a.move;
+        continue;
+      }
+      if (moved != 0) {
+        const int steps = std::abs(moved);
+        a.reason = "moved " + std::to_string(steps) + " rung pitch" + (steps > 1 ? "es" : "") + " (" +
+                   fixed(steps * dims.pitch, 2) + " m) " + (moved < 0 ? "down" : "up") +
+                   " the rails, where the rails' ends in view put it: " + a.reason;
+        a.origin.insert(a.origin.size() - 1, ", \"moved_steps\": " + std::to_string(moved));
+      }
+      return finish(a);
+    }
+  }
+
+ private:
+  // The verdict on one pose; `move` (-1 or 1) when the pose a pitch down
+  // or up the rails fits clearly better.
+  struct Assessment {
+    bool found = false;
+    double score = 0;
+    std::string reason;
+    std::string origin = "{\"along_rails\": \"not judged\"}";
+    int move = 0;
+  };
+
+  Assessment assess(ProcessContext& context, const PointCloud& model, const PointCloud& scene, const LadderDimensions& dims,
+                    const Eigen::Matrix4d& pose) {
+    Assessment result;
+    auto finish = [&](bool found, double score, std::string reason) {
+      result.found = found;
+      result.score = score;
+      result.reason = std::move(reason);
+      return result;
+    };
     std::unique_ptr<SensorView> view;
     Eigen::Matrix3f to_sensor_frame = Eigen::Matrix3f::Identity();
     if (context.has_input("sensor_from_level"))
       to_sensor_frame = context.input<Pose>("sensor_from_level").matrix.topLeftCorner<3, 3>().cast<float>();
-    if (context.has_input("view")) {
-      // The returns a check looks at: a cone around the ladder's middle
-      // that holds every point within half a metre of it. From closer than
-      // that (the one cone would be the whole sphere), cones around eight
-      // slices of the box that holds every point judged: the model, its
-      // hole and end samples, at the pose and its shifts by a pitch along
-      // the rails and 10 cm across. A slice's cone takes in each point of
-      // its box (half its diagonal from the centre) and every cell sight()
-      // looks at around it: the lateral window, the 4 deg line gap, a few
-      // cells of rounding.
-      const double middle_z = 0.5 * (dims.bottom_z + dims.top_z);
-      const Eigen::Vector3f middle = (pose * Eigen::Vector4d(0, 0, middle_z, 1)).head<3>().cast<float>();
-      const double reach = 0.5 * std::hypot(dims.top_z - dims.bottom_z, 2 * dims.rail_x) + 0.5;
-      std::vector<SensorView::Cone> cones;
-      if (middle.norm() > reach) {
-        cones.push_back({to_sensor_frame * middle, std::asin(reach / middle.norm()) + 0.05});
-      } else {
-        Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-        for (const auto& p : model.points) lo = lo.cwiseMin(p.cast<double>()), hi = hi.cwiseMax(p.cast<double>());
-        const double shift = std::max(0.0, dims.pitch);
-        lo -= Eigen::Vector3d(0.11, 0.01, 2 * shift + 0.01), hi += Eigen::Vector3d(0.11, 0.01, 2 * shift + 0.01);
-        constexpr int kSlices = 8;
-        for (int k = 0; k < kSlices && lo.allFinite(); ++k) {
-          const double z0 = lo.z() + (hi.z() - lo.z()) * k / kSlices, z1 = lo.z() + (hi.z() - lo.z()) * (k + 1) / kSlices;
-          const Eigen::Vector3d centre_model(0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y()), 0.5 * (z0 + z1));
-          const double half_diagonal = 0.5 * Eigen::Vector3d(hi.x() - lo.x(), hi.y() - lo.y(), z1 - z0).norm();
-          const Eigen::Vector3d centre = (pose * centre_model.homogeneous()).head<3>();
-          const double d = centre.norm();
-          double angle = M_PI;
-          if (d > half_diagonal) {
-            const double window_rad = std::min(0.5, std::max(inlier_ / (d - half_diagonal), 0.8 * angular_step_));
-            angle = std::min(M_PI, std::asin(half_diagonal / d) + window_rad + 0.1);
-          }
-          cones.push_back({to_sensor_frame * centre.cast<float>(), angle});
-        }
-      }
-      view = std::make_unique<SensorView>(context.input<PointCloud>("view").points, cones, 0.25 * M_PI / 180, 4 * M_PI / 180,
-                                          worker_threads(context));
-    }
+    if (context.has_input("view"))
+      view = std::make_unique<SensorView>(context.input<PointCloud>("view").points,
+                                          view_cones(dims, model, pose, to_sensor_frame, inlier_, angular_step_), 0.25 * M_PI / 180,
+                                          4 * M_PI / 180, worker_threads(context));
     // The widest confirmation distance at this pose: hole samples keep clear of the model by more.
     double widest = inlier_;
     for (const auto& p : model.points)
@@ -248,12 +275,15 @@ class ModelCoverage : public Node {
                                                  shift_margin_, min_end_samples_});
       if (verdict.refused) found = false;
       reason += verdict.reason;
-      origin = verdict.origin;
+      result.origin = verdict.origin;
+      // The rail seen going on past the model's foot (or its top) and not
+      // past the other end: the ladder goes on that way.
+      const auto goes_on = [&](std::size_t n, std::size_t n_filled) { return n >= min_end_samples_ && 2 * n_filled >= n; };
+      const bool below = !on_floor && goes_on(j.ends_below, j.ends_below_filled), above = goes_on(j.ends_above, j.ends_above_filled);
+      result.move = verdict.move ? verdict.move : below != above ? (below ? -1 : 1) : 0;
     }
-    finish(found, found ? score : std::min(score, coverage), reason);
+    return finish(found, found ? score : std::min(score, coverage), reason);
   }
-
- private:
   double inlier_at(const Eigen::Vector3f& p) const { return std::max(inlier_, 0.8 * p.norm() * angular_step_); }
 
   static std::string sight_text(const Judgement& j) {
@@ -312,16 +342,18 @@ class ModelCoverage : public Node {
     j.holes_filled = filled(nearest, open);
     // Past the rails' ends: the real rail seen there says the model ends short.
     // (end_samples lists them below the feet and above the tops in turn.)
-    std::vector<Eigen::Vector3f> beyond;
+    std::vector<Eigen::Vector3f> below, above;
     for (std::size_t k = 0; k < ends.size(); ++k) {
       const Eigen::Vector3f p = posed(ends[k]);
       std::size_t ignored = 0;
-      if (!in_sight(p, &ignored, &ignored)) continue;
-      beyond.push_back(p);
-      ++(k % 2 ? j.ends_above : j.ends_below);
+      if (in_sight(p, &ignored, &ignored)) (k % 2 ? above : below).push_back(p);
     }
-    j.ends = beyond.size();
-    j.ends_filled = filled(nearest, beyond);
+    j.ends_below = below.size();
+    j.ends_above = above.size();
+    j.ends = j.ends_below + j.ends_above;
+    j.ends_below_filled = filled(nearest, below);
+    j.ends_above_filled = filled(nearest, above);
+    j.ends_filled = j.ends_below_filled + j.ends_above_filled;
     return j;
   }
 
@@ -377,6 +409,7 @@ class ModelCoverage : public Node {
   double inlier_ = 0.03, angular_step_ = 0.6 * M_PI / 180, min_coverage_ = 0.5, max_range_ = 30, hole_grid_ = 0.03,
          max_hole_occupancy_ = 0.25, margin_ = 0.25, shift_margin_ = 0.05;
   std::size_t min_visible_ = 150, min_hole_samples_ = 60, min_end_samples_ = 5;
+  int max_origin_steps_ = 0;
   bool shift_check_ = true;
   PointsWithin::Search search_ = PointsWithin::Search::grid;
   // The last model's hole grid (hole_samples), kept while it is the same payload.

@@ -152,6 +152,54 @@ TEST(LadderAxis, AShortFaceSeenEdgeOnIsNoHypothesis) {
                    .get<bool>());
 }
 
+// A tilted sensor's field of view cuts a slanted band from a fixed
+// ladder's face: its long axis leans across the face, and read along it the
+// band is too wide for the model. Read with its rails nearest to up, it is
+// the ladder's face.
+TEST(LadderAxis, ASlantedBandOfAFaceIsReadWithItsRailsUp) {
+  const Model model = ladder_model();
+  PointCloud face, band;
+  add_ladder_front(face, 0.7, -1.0, 1.0);
+  for (const auto& p : face.points)  // the field of view's edges, rolled 20 deg, 0.9 m apart
+    if (std::abs(p.z() - std::tan(20 * M_PI / 180) * p.y()) < 0.45) band.points.push_back(p);
+  Params params;
+  params.set("tolerance_m", 0.08);
+  params.set("min_face_height_m", 0.35);
+  params.set("level_rungs", true);
+  const auto out = run("registration.ladder_axis", params,
+                       {{"candidates", Value::of(band)}, {"model", Value::of(model)}, {"floor_z", Value::of(-1.2)}});
+  ASSERT_TRUE(out.at("found").get<bool>());
+  const Eigen::Matrix4d pose = out.at("pose").get<Pose>().matrix;
+  EXPECT_NEAR(pose(2, 3), -1.2, 1e-9);
+  EXPECT_NEAR(pose(1, 3), 0.0, 0.03);
+  EXPECT_GT(pose(2, 2), 0.999);
+  EXPECT_GT(std::abs(pose(1, 0)), std::cos(3 * M_PI / 180));
+}
+
+// A noisy lidar spreads a face along its beams: thicker than a ladder can
+// be, unless the measured range noise (`noise_sigma`) says why.
+TEST(LadderAxis, ANoisyFaceIsThickerByItsMeasuredNoise) {
+  const Model model = ladder_model();
+  PointCloud band;
+  add_ladder_front(band, 0.7, -0.3, 0.3);
+  std::mt19937 rng(3);
+  std::normal_distribution<float> along_beam(0.f, 0.05f);
+  for (auto& p : band.points) p *= 1.f + along_beam(rng) / p.norm();
+  Params params;
+  params.set("tolerance_m", 0.12);
+  params.set("min_face_height_m", 0.35);
+  std::map<std::string, Value> inputs{{"candidates", Value::of(band)}, {"model", Value::of(model)}, {"floor_z", Value::of(-1.2)}};
+  EXPECT_FALSE(run("registration.ladder_axis", params, inputs).at("found").get<bool>());
+  inputs["noise_sigma"] = Value::of(0.05);
+  const auto out = run("registration.ladder_axis", params, inputs);
+  ASSERT_TRUE(out.at("found").get<bool>());
+  const Eigen::Matrix4d pose = out.at("pose").get<Pose>().matrix;
+  EXPECT_NEAR(pose(2, 3), -1.2, 1e-9);
+  EXPECT_NEAR(pose(1, 3), 0.0, 0.03);
+  EXPECT_GT(pose(0, 3), 0.7);
+  EXPECT_LT(pose(0, 3), 0.85);
+}
+
 namespace {
 
 // What a narrow field of view shows: the posed model's side facing the

@@ -118,6 +118,43 @@ TEST(ModelCoverage, RefusesAPoseOneRungPitchAlongTheRails) {
   }
 }
 
+// With max_origin_steps, a pose whole pitches off along the rails is moved
+// to where the rails' ends in view put it, and found there.
+TEST(ModelCoverage, MovesAPoseWholePitchesOffAlongTheRailsToWhereItsEndsAre) {
+  const Model model = ladder_model();
+  const Eigen::Matrix4d pose = facing_pose(2.5, 0.0, 90, -1.2);
+  PointCloud scan = visible_scan(model, pose);
+  Params params;
+  params.set("max_origin_steps", std::int64_t{12});
+  for (int steps : {1, -1, 2, 3}) {
+    SCOPED_TRACE(testing::Message() << steps << " pitches up");
+    Eigen::Matrix4d wrong = pose;
+    wrong(2, 3) += 0.3 * steps;
+    const auto out = run("verification.model_coverage", params,
+                         {{"model", Value::cloud_with_normals(model.cloud)}, {"scene", Value::of(scan)}, {"pose", Value::of(Pose{wrong})},
+                          {"view", Value::of(scan)}});
+    const std::string reason = out.at("reason").get<std::string>();
+    EXPECT_TRUE(out.at("found").get<bool>()) << reason;
+    const Eigen::Matrix4d judged = out.at("pose").get<Pose>().matrix;
+    EXPECT_LT((judged.topRightCorner<3, 1>() - pose.topRightCorner<3, 1>()).norm(), 0.01) << reason;
+    EXPECT_TRUE((judged.topLeftCorner<3, 3>().isApprox(pose.topLeftCorner<3, 3>())));
+    const auto origin = nlohmann::json::parse(out.at("origin").get<std::string>());
+    EXPECT_EQ(origin["along_rails"], "decided") << origin.dump();
+    EXPECT_EQ(origin["moved_steps"].get<int>(), -steps) << origin.dump();
+    EXPECT_EQ(reason.rfind("moved " + std::to_string(std::abs(steps)) + " rung pitch", 0), 0u) << reason;
+  }
+  // Allowed fewer steps than it is off, it is refused where it stops.
+  params.set("max_origin_steps", std::int64_t{1});
+  Eigen::Matrix4d far_off = pose;
+  far_off(2, 3) += 0.9;
+  const auto out = run("verification.model_coverage", params,
+                       {{"model", Value::cloud_with_normals(model.cloud)}, {"scene", Value::of(scan)}, {"pose", Value::of(Pose{far_off})},
+                        {"view", Value::of(scan)}});
+  EXPECT_FALSE(out.at("found").get<bool>()) << out.at("reason").get<std::string>();
+  EXPECT_EQ(nlohmann::json::parse(out.at("origin").get<std::string>())["moved_steps"].get<int>(), -1);
+  EXPECT_NEAR(out.at("pose").get<Pose>().matrix(2, 3), far_off(2, 3) - 0.3, 1e-3);  // the model's own pitch
+}
+
 // Only the middle of a tall ladder in view: found, the origin ambiguous by the pitch.
 TEST(ModelCoverage, SaysTheOriginIsAmbiguousWhenNeitherEndIsInView) {
   const Model model = ladder_model();
