@@ -140,6 +140,7 @@ edges:
   - hypotheses.found -> verify.hypothesis
   - scan.out -> verify.view
   - level.sensor_from_level -> verify.sensor_from_level
+  - level.lowest_z_m -> verify.lowest_z
   - floor.value -> verify.floor_z
   - model.cloud -> roi.model
   - planes.floor_z_m -> floor.preferred

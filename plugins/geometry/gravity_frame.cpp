@@ -13,14 +13,17 @@
 // `floor_z_m` is the floor's height when gravity came from the floor (a
 // tracked scan needs nothing else of the planes), and NaN when returns lie
 // under that plane: the tops of drums and boxes in a tower whose floor is
-// out of view give up, but a ladder does not stand on them.
+// out of view give up, but a ladder does not stand on them. `lowest_z_m`
+// is as low as the scan's returns reach: the floor is no higher.
 //
 //   - id: level
 //     type: geometry.gravity_frame
 //     params: {gravity: "${gravity}", seed: "${seed}"}
 //   edges: [scan.out -> level.in]      # level.out, level.sensor_from_level, level.floor_z_m
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -57,6 +60,9 @@ class GravityFrame : public Node {
     c.output("level_from_sensor", PortType::Pose, "T_level_sensor (a rotation)");
     c.output("sensor_from_level", PortType::Pose, "T_sensor_level, to bring level-frame poses back to the sensor frame");
     c.output("json", PortType::String, "the gravity used: source, direction in the sensor frame, confidence");
+    c.output("lowest_z_m", PortType::Scalar,
+             "the height of the scan's lowest returns in the level frame (the tenth lowest: one stray return does not "
+             "count), NaN for fewer points: the floor, seen or not, is no higher");
     c.output("floor_z_m", PortType::Scalar,
              "the floor's height in the level frame when gravity came from it (auto, or given and snapped); NaN otherwise");
     c.string("gravity", std::string("auto"), "gravity in the sensor frame, [x, y, z] (only its direction counts), or auto");
@@ -135,6 +141,7 @@ class GravityFrame : public Node {
     if (estimate.source == "floor" && !std::isfinite(estimate.floor_height_m))
       context.note(std::to_string(estimate.under_floor) + " returns lie under the level plane: it is not the floor (floor height unknown)");
     json << "}";
+    context.output("lowest_z_m", lowest_z(out.points));
     context.output("out", std::move(out));
     context.output("level_from_sensor", level);
     context.output("sensor_from_level", sensor);
@@ -144,6 +151,20 @@ class GravityFrame : public Node {
   }
 
  private:
+  // The tenth lowest z, in one pass: the ten lowest so far, kept sorted.
+  static double lowest_z(const std::vector<Eigen::Vector3f>& points) {
+    constexpr std::size_t kRank = 10;
+    std::array<float, kRank> lowest;
+    lowest.fill(std::numeric_limits<float>::infinity());
+    for (const auto& p : points)
+      if (p.z() < lowest.back()) {
+        std::size_t k = kRank - 1;
+        for (; k > 0 && lowest[k - 1] > p.z(); --k) lowest[k] = lowest[k - 1];
+        lowest[k] = p.z();
+      }
+    return std::isfinite(lowest.back()) ? lowest.back() : std::nan("");
+  }
+
   bool given_ = false;
   Eigen::Vector3d gravity_ = -Eigen::Vector3d::UnitZ();
   GravityOptions options_;

@@ -51,6 +51,7 @@ struct Shifts {
   double fit_down, fit_up;
   double fit_side[4];  // at kSideOffsets
   bool on_floor;       // the pose stands on a known floor
+  bool under_lowest;   // else, its foot was put under the scan's lowest returns
   double pitch, margin;
   std::size_t min_end_samples;
 };
@@ -60,6 +61,7 @@ struct ShiftVerdict {
   std::string reason;  // appended to the verification's reason
   std::string origin;  // the result's `origin` (JSON)
   int move = 0;        // contradicted: -1 or 1, the direction along the rails of the pose that fits better
+  bool ambiguous = false;
 };
 
 inline ShiftVerdict judge_shifts(const Shifts& s) {
@@ -111,9 +113,13 @@ inline ShiftVerdict judge_shifts(const Shifts& s) {
     v.origin = "{\"along_rails\": \"contradicted\", " + step + ", " + fits + "}";
     v.move = best_k;
   } else if (!settled) {
-    const std::string from = s.on_floor ? "the floor: the ladder is taken to stand on it" : "the fit: nothing in view decides it";
+    const std::string from = s.on_floor       ? "the floor: the ladder is taken to stand on it"
+                             : s.under_lowest ? "the scan's lowest returns: the floor, out of view, is no higher"
+                                              : "the fit: nothing in view decides it";
     v.reason = "; origin along the rails ambiguous by " + fixed(s.pitch, 2) + " m (neither end of the rails in view), taken from " + from;
-    v.origin = "{\"along_rails\": \"ambiguous\", " + step + ", \"origin_from\": \"" + (s.on_floor ? "floor" : "fit") + "\", " + fits + "}";
+    v.origin = "{\"along_rails\": \"ambiguous\", " + step + ", \"origin_from\": \"" +
+               (s.on_floor ? "floor" : s.under_lowest ? "lowest returns" : "fit") + "\", " + fits + "}";
+    v.ambiguous = true;
   } else {
     const char* by = s.on_floor ? "the floor below and the rails' ends in view above" : "the rails' ends in view";
     v.origin = "{\"along_rails\": \"decided\", \"decided_by\": \"" + std::string(by) + "\", " + step + ", " + fits + "}";

@@ -59,6 +59,10 @@ class ModelCoverage : public Node {
     c.optional_input("sensor_from_level", PortType::Pose,
                      "T_sensor_level when pose and scene are in a level frame (geometry.gravity_frame); identity if absent");
     c.optional_input("floor_z", PortType::Scalar, "floor height (NaN: unknown): says whether an ambiguous origin stands on it");
+    c.optional_input("lowest_z", PortType::Scalar,
+                     "the scan's lowest returns, in the pose's frame (geometry.gravity_frame's lowest_z_m; NaN: unknown): "
+                     "with max_origin_steps, an ambiguous origin with no floor known has its foot put the highest whole "
+                     "pitch under them, as the floor, out of view, is no higher");
     c.output("found", PortType::Boolean, "coverage and point count pass their thresholds");
     c.output("score", PortType::Scalar, "coverage, 0 to 1");
     c.output("reason", PortType::String, "why the ladder was or was not accepted");
@@ -100,6 +104,10 @@ class ModelCoverage : public Node {
               "where the pose a rung pitch down (or up) the rails fits better by shift_margin, or the rail is seen going "
               "on past the model's foot (or top), move it a pitch that way and judge again, up to this many pitches in "
               "one direction; 0: refuse a pose that fits worse than its neighbour").range(0, 1000);
+    c.real("lowest_margin_m", 0.1,
+           "the foot may stand this far above the lowest returns: their range noise (3 sigma of a 3 cm lidar) and "
+           "a degree of gravity error a few metres away put them under the floor by as much")
+        .range(0, 1).with_unit("m");
     c.string("search", std::string("grid"),
              "grid or flann: how a scene point near a model point is looked for, in a grid that stops at the first "
              "one found or as FLANN's nearest neighbour (the same counts)");
@@ -125,6 +133,7 @@ class ModelCoverage : public Node {
     shift_margin_ = p.real("shift_margin");
     min_end_samples_ = static_cast<std::size_t>(p.integer("min_end_samples"));
     max_origin_steps_ = static_cast<int>(p.integer("max_origin_steps"));
+    lowest_margin_ = p.real("lowest_margin_m");
     const std::string search = p.string("search");
     if (search != "grid" && search != "flann") throw std::invalid_argument("search must be grid or flann, not '" + search + "'");
     search_ = search == "flann" ? PointsWithin::Search::flann : PointsWithin::Search::grid;
@@ -168,11 +177,32 @@ class ModelCoverage : public Node {
         moved += a.move;
         continue;
       }
+      const auto pitches = [&](int steps) {
+        return std::to_string(std::abs(steps)) + " rung pitch" + (std::abs(steps) > 1 ? "es" : "") + " (" +
+               fixed(std::abs(steps) * dims.pitch, 2) + " m) " + (steps < 0 ? "down" : "up") + " the rails";
+      };
+      std::string how = moved ? "moved " + pitches(moved) + ", where the rails' ends in view put it" : "";
+      // An origin nothing in view decides, and no floor known: a ladder
+      // stands on the floor, and the floor is no higher than the scan's
+      // lowest returns. The foot goes the highest whole pitch under them,
+      // and the origin stays ambiguous.
+      const double lowest = context.has_input("lowest_z") ? context.input<double>("lowest_z") : std::nan("");
+      const double per_pitch = dims.pitch * pose(2, 2);
+      if (a.found && a.ambiguous && !a.on_floor && std::isfinite(lowest) && per_pitch > 0.5 * dims.pitch &&
+          pose(2, 3) > lowest + lowest_margin_) {
+        const int down = static_cast<int>(std::ceil((pose(2, 3) - lowest - lowest_margin_) / per_pitch));
+        const Eigen::Matrix4d under = shifted(pose, -down * dims.pitch);
+        if (std::abs(moved - down) <= max_origin_steps_)
+          if (Assessment b = assess(context, model, scene, dims, under, true); b.found && b.ambiguous) {
+            a = std::move(b);
+            pose = under;
+            moved -= down;
+            how += std::string(how.empty() ? "moved " : "; then ") + pitches(-down) + ", its foot " + fixed(lowest - pose(2, 3), 2) +
+                   " m under the scan's lowest returns";
+          }
+      }
       if (moved != 0) {
-        const int steps = std::abs(moved);
-        a.reason = "moved " + std::to_string(steps) + " rung pitch" + (steps > 1 ? "es" : "") + " (" +
-                   fixed(steps * dims.pitch, 2) + " m) " + (moved < 0 ? "down" : "up") +
-                   " the rails, where the rails' ends in view put it: " + a.reason;
+        a.reason = how + ": " + a.reason;
         a.origin.insert(a.origin.size() - 1, ", \"moved_steps\": " + std::to_string(moved));
       }
       return finish(a);
@@ -188,10 +218,13 @@ class ModelCoverage : public Node {
     std::string reason;
     std::string origin = "{\"along_rails\": \"not judged\"}";
     int move = 0;
+    bool ambiguous = false;  // found, and nothing in view decides the origin along the rails
+    bool on_floor = false;   // the pose stands on the known floor
   };
 
+  // `under_lowest`: the pose's foot was put under the scan's lowest returns (what the origin is then taken from).
   Assessment assess(ProcessContext& context, const PointCloud& model, const PointCloud& scene, const LadderDimensions& dims,
-                    const Eigen::Matrix4d& pose) {
+                    const Eigen::Matrix4d& pose, bool under_lowest = false) {
     Assessment result;
     auto finish = [&](bool found, double score, std::string reason) {
       result.found = found;
@@ -271,9 +304,11 @@ class ModelCoverage : public Node {
       const double floor_z = context.has_input("floor_z") ? context.input<double>("floor_z") : std::nan("");
       const bool on_floor = std::isfinite(floor_z) && std::abs(pose(2, 3) - floor_z) < 0.05;
       const ShiftVerdict verdict = judge_shifts({fit, &j, &other[0], &other[1], other_fit[0], other_fit[1],
-                                                 {other_fit[2], other_fit[3], other_fit[4], other_fit[5]}, on_floor, dims.pitch,
-                                                 shift_margin_, min_end_samples_});
+                                                 {other_fit[2], other_fit[3], other_fit[4], other_fit[5]}, on_floor, under_lowest,
+                                                 dims.pitch, shift_margin_, min_end_samples_});
       if (verdict.refused) found = false;
+      result.ambiguous = verdict.ambiguous;
+      result.on_floor = on_floor;
       reason += verdict.reason;
       result.origin = verdict.origin;
       // The rail seen going on past the model's foot (or its top) and not
@@ -410,6 +445,7 @@ class ModelCoverage : public Node {
          max_hole_occupancy_ = 0.25, margin_ = 0.25, shift_margin_ = 0.05;
   std::size_t min_visible_ = 150, min_hole_samples_ = 60, min_end_samples_ = 5;
   int max_origin_steps_ = 0;
+  double lowest_margin_ = 0.1;
   bool shift_check_ = true;
   PointsWithin::Search search_ = PointsWithin::Search::grid;
   // The last model's hole grid (hole_samples), kept while it is the same payload.

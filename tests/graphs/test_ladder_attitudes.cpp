@@ -124,7 +124,8 @@ TEST(LadderAttitude, FixedLadderOnACurvedWallSeenInPart) {
 // away: 1.3 m of it is in view, neither end of the rails and no floor.
 // The round wall is taken away and the ladder found, its rails and rungs
 // where they are; the origin along the rails is said to be ambiguous by the
-// rung pitch, and it is off by whole pitches only.
+// rung pitch, its foot put under the scan's lowest returns, and it is off
+// by whole pitches only.
 TEST(LadderAttitude, FixedLadderCloseUpInATowerWithNoFloorInView) {
   const Outcome o = run_on_scene(
       "name: tower45\nseed: 6\nsensor: {type: spinning_lidar, rings: 128, vertical_fov_deg: 45, columns: 2048, height_m: 1.2}\n"
@@ -134,7 +135,7 @@ TEST(LadderAttitude, FixedLadderCloseUpInATowerWithNoFloorInView) {
   ASSERT_TRUE(o.found) << o.reason;
   EXPECT_LT(o.error.rotation_deg, 5.0) << o.reason;
   EXPECT_EQ(o.origin["along_rails"], "ambiguous") << o.origin.dump();
-  EXPECT_EQ(o.origin["origin_from"], "fit") << o.origin.dump();
+  EXPECT_EQ(o.origin["origin_from"], "lowest returns") << o.origin.dump();
   const double step = o.origin["step_m"].get<double>();
   EXPECT_NEAR(step, 0.3, 0.01);
   // The fixed ladder is upright: the error along the rails is the sensor's z part.

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <random>
 
@@ -70,6 +71,26 @@ TEST(GravityFrame, ALevelPlaneWithReturnsUnderItIsNotTheFloor) {
   add_level_square(tower, 0.0, 0.0, 3.0, -1.15);
   const auto with_floor = run("geometry.gravity_frame", params, {{"in", Value::of(tower)}});
   EXPECT_NEAR(with_floor.at("floor_z_m").get<double>(), -1.15, 0.02) << with_floor.at("json").get<std::string>();
+}
+
+// The floor is no higher than the scan's lowest returns: the tenth lowest,
+// so that a stray return or two under the floor does not count.
+TEST(GravityFrame, SaysHowLowTheScansReturnsReach) {
+  PointCloud tower;
+  add_tower_band(tower);
+  add_level_square(tower, 0.8, 0.4, 1.2, -0.45);
+  float lowest = std::numeric_limits<float>::infinity();
+  for (const auto& p : tower.points) lowest = std::min(lowest, p.z());
+  for (int k = 0; k < 9; ++k) tower.points.emplace_back(1.0f, 0.1f * k, lowest - 0.5f);  // strays, far under the rest
+  Params params;
+  params.set("gravity", std::string("[0, 0, -1]"));
+  auto out = run("geometry.gravity_frame", params, {{"in", Value::of(tower)}});
+  EXPECT_NEAR(out.at("lowest_z_m").get<double>(), lowest, 1e-6);
+  tower.points.emplace_back(2.0f, 0.0f, lowest - 0.4f);  // a tenth: they count now
+  out = run("geometry.gravity_frame", params, {{"in", Value::of(tower)}});
+  EXPECT_NEAR(out.at("lowest_z_m").get<double>(), lowest - 0.4, 1e-6);
+  out = run("geometry.gravity_frame", params, {{"in", Value::of(PointCloud{})}});
+  EXPECT_TRUE(std::isnan(out.at("lowest_z_m").get<double>()));
 }
 
 TEST(RemovePlanes, TheLowestLevelPlaneWithPointsUnderItIsNoFloor) {

@@ -169,3 +169,44 @@ TEST(ModelCoverage, SaysTheOriginIsAmbiguousWhenNeitherEndIsInView) {
   EXPECT_NEAR(origin["step_m"].get<double>(), 0.3, 0.01);
   EXPECT_EQ(origin["origin_from"], "floor");
 }
+
+// The same view, and no floor known: the pose two pitches too high stays
+// where the fit put it, unless the scan's lowest returns say how low the
+// floor is at most; its foot goes the highest whole pitch under them, and
+// the origin is still called ambiguous.
+TEST(ModelCoverage, PutsAnAmbiguousFootUnderTheScansLowestReturns) {
+  const Model model = ladder_model();
+  const Eigen::Matrix4d pose = facing_pose(1.5, 0.0, 90, -1.2);
+  PointCloud scan;
+  for (const auto& p : visible_scan(model, pose).points)
+    if (p.z() > -0.6 && p.z() < 0.9) scan.points.push_back(p);
+  Eigen::Matrix4d high = pose;
+  high(2, 3) += 0.6;
+  Params params;
+  params.set("max_origin_steps", std::int64_t{12});
+  std::map<std::string, Value> inputs{{"model", Value::cloud_with_normals(model.cloud)}, {"scene", Value::of(scan)},
+                                      {"pose", Value::of(Pose{high})}, {"view", Value::of(scan)}};
+  auto out = run("verification.model_coverage", params, inputs);
+  ASSERT_TRUE(out.at("found").get<bool>()) << out.at("reason").get<std::string>();
+  EXPECT_NEAR(out.at("pose").get<Pose>().matrix(2, 3), high(2, 3), 1e-9);
+  EXPECT_EQ(nlohmann::json::parse(out.at("origin").get<std::string>())["origin_from"], "fit");
+  for (const double lowest : {-1.25, -1.2, -1.12}) {  // under the floor by noise, on it, or a little above it
+    SCOPED_TRACE(testing::Message() << "lowest returns at " << lowest);
+    inputs["lowest_z"] = Value::of(lowest);
+    out = run("verification.model_coverage", params, inputs);
+    const std::string reason = out.at("reason").get<std::string>();
+    ASSERT_TRUE(out.at("found").get<bool>()) << reason;
+    EXPECT_NEAR(out.at("pose").get<Pose>().matrix(2, 3), -1.2, 1e-3) << reason;
+    const auto origin = nlohmann::json::parse(out.at("origin").get<std::string>());
+    EXPECT_EQ(origin["along_rails"], "ambiguous") << origin.dump();
+    EXPECT_EQ(origin["origin_from"], "lowest returns") << origin.dump();
+    EXPECT_EQ(origin["moved_steps"].get<int>(), -2) << origin.dump();
+  }
+  inputs["lowest_z"] = Value::of(-0.85);  // returns this low: the foot may be a pitch above the floor
+  out = run("verification.model_coverage", params, inputs);
+  EXPECT_NEAR(out.at("pose").get<Pose>().matrix(2, 3), -0.9, 1e-3) << out.at("reason").get<std::string>();
+  params.set("max_origin_steps", std::int64_t{0});  // off
+  inputs["lowest_z"] = Value::of(-1.2);
+  out = run("verification.model_coverage", params, inputs);
+  EXPECT_NEAR(out.at("pose").get<Pose>().matrix(2, 3), high(2, 3), 1e-9);
+}
