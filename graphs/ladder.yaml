@@ -57,9 +57,9 @@ nodes:
   - id: nonplanar
     type: filters.remove_large_clusters
     params: {tolerance_m: 0.05, max_thickness_m: 0.10, min_extent_m: 0.3}
-  - id: patches
+  - id: patches                  # 4 cm more per metre: the points of a 64-ring, 90 deg lidar (1.4 deg apart) stay one cluster
     type: filters.remove_small_patches
-    params: {tolerance_m: 0.05, tolerance_per_m: 0.015, min_extent_m: 0.8, min_points: 20, cut_min_extent_m: 0.4}
+    params: {tolerance_m: 0.05, tolerance_per_m: 0.04, min_extent_m: 0.8, min_points: 20, cut_min_extent_m: 0.4}
   - id: noise
     type: filters.remove_outliers
     params: {method: radius, radius_m: 0.08, min_neighbours: 3}

@@ -2,7 +2,8 @@
 // gravity given), a 360 deg lidar with the ladder behind it, a sensor
 // mounted upside down with gravity given, a ladder half behind a drum, and
 // tall fixed ladders seen close up, inside a round tower and on a flat wall
-// (cut short by the field of view; box tops taken for no floor). Poses are checked
+// (cut short by the field of view; box tops taken for no floor), and a free
+// ladder seen by a sparse 64-ring lidar. Poses are checked
 // against the simulator's truth; a wrong pose must never be reported found.
 #include <gtest/gtest.h>
 
@@ -226,4 +227,17 @@ TEST(LadderAttitude, BoxTopsInATowerAreNotItsFloor) {
     const double pitches = o.error.position_m / 0.3;
     EXPECT_LT(std::abs(pitches - std::round(pitches)), 0.17) << o.reason;
   }
+}
+
+// A 64-ring lidar with a 90 deg field of view has its rings 1.4 deg apart:
+// 7 cm at 3 m, where a free-standing ladder is a few hundred points, one
+// row of them per ring. The candidate filters must keep its rows together.
+TEST(LadderAttitude, AFreeLadderThreeMetresFromASparseLidar) {
+  const Outcome o = run_on_scene(
+      "name: sparse\nseed: 11\nsensor: {type: spinning_lidar, rings: 64, vertical_fov_deg: 90, columns: 2048, height_m: 1.1, yaw_deg: 10}\n"
+      "room: {x_m: [-4, 7], y_m: [-4, 4], wall_height_m: 3.5}\n"
+      "objects:\n  - {type: drum, center_m: [2.0, -1.5], radius_m: 0.3, height_m: 0.9}\n"
+      "ladders:\n  - {position_m: [3.0, 0.6], yaw_deg: 95, lean_deg: 8}\n",
+      "sparse");
+  expect_right_pose(o, "64 rings, 3 m");
 }
