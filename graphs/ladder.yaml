@@ -14,10 +14,13 @@
 #     is known), turned parallel to a wall behind it, snapped to the floor,
 #     and verified:
 #     `found` is false when the scan does not confirm enough of the model.
+#   Pass 3, only when pass 2's pose is not confirmed (`until`): the same
+#     fine steps from the rough search's runner-up (geometry.next_hypothesis).
 # The rough branch does not depend on the feedback, so pass 2 reuses it.
 graph: ladder
 doc: Rough ladder hypotheses from cluster shape under gravity and floor priors, fine point-to-plane ICP, verification.
-passes: 2
+passes: 3
+until: next.done
 params:
   scene: {default: "${graph_dir}/../data/scans/pattern1.pcd", doc: "the scan (PCD or PLY), sensor frame"}
   model: {default: "${graph_dir}/../data/models/ladder.stl", doc: "the ladder model (STL, PLY, OBJ or PCD), model frame"}
@@ -99,6 +102,8 @@ nodes:
   - id: verify                   # a pose the rails' ends in view put whole rung pitches off is moved there and judged again
     type: verification.model_coverage
     params: {inlier_m: 0.03, min_coverage: "${min_coverage}", coverage_sigmas: 2, min_coverage_partial: 0.65, max_origin_steps: 12}
+  - id: next                     # pass 3 tries the runner-up, when pass 2 is not confirmed and there is one
+    type: geometry.next_hypothesis
   - id: to_sensor                # T_sensor_model = T_sensor_level * T_level_model
     type: geometry.compose_poses
   - id: rough_to_sensor
@@ -152,11 +157,16 @@ edges:
   - model.model -> describe.model
   - to_sensor.pose -> describe.pose
   - level.level_from_sensor -> describe.level_from_sensor
-  # The feedback edges: pass 2's box and starting pose come from pass 1.
+  # The feedback edges: pass 2's box and starting pose come from pass 1,
+  # pass 3's from the runner-up.
   # Over a sequence of scans (ladderflow track), a confirmed pose is also
   # the next scan's first-pass box and start (next_scan_if).
-  - {from: verify.pose, to: roi.pose, feedback: true, initial: null, next_scan_if: verify.found}
-  - {from: verify.pose, to: start.preferred, feedback: true, initial: null, next_scan_if: verify.found}
+  - verify.found -> next.confirmed
+  - verify.pose -> next.pose
+  - hypotheses.runner_up -> next.runner_up
+  - hypotheses.has_runner_up -> next.has_runner_up
+  - {from: next.next, to: roi.pose, feedback: true, initial: null, next_scan_if: verify.found}
+  - {from: next.next, to: start.preferred, feedback: true, initial: null, next_scan_if: verify.found}
 
 # A scan with a prior from the last one: one fine pass at the prior, and
 # the global search (the crop, the 3 cm voxels, the planes, the candidate

@@ -18,6 +18,7 @@ ladderflow_add_plugin(geometry SOURCES
   geometry/compose_poses.cpp
   geometry/select_pose.cpp
   geometry/select_scalar.cpp
+  geometry/next_hypothesis.cpp
   geometry/ladder_description.cpp
   geometry/gravity_frame.cpp)
 

@@ -19,7 +19,9 @@ int command_dot(const Args& args) {
   std::cout << "digraph \"" << (g.name.empty() ? g.file : g.name) << "\" {\n"
             << "  rankdir=TB;\n  node [shape=box, style=rounded, fontname=\"Helvetica\"];\n"
             << "  edge [fontname=\"Helvetica\", fontsize=10];\n";
-  if (g.passes > 1) std::cout << "  label=\"passes: " << g.passes << "\";\n";
+  if (g.passes > 1)
+    std::cout << "  label=\"passes: " << g.passes
+              << (g.has_until ? ", until " + g.nodes[g.until_node].id + "." + g.until_port : std::string()) << "\";\n";
   for (const auto& node : g.nodes)
     std::cout << "  \"" << node.id << "\" [label=\"" << node.id << "\\n" << node.type->contract.type_name << "\"];\n";
   for (const auto& edge : g.edges) {

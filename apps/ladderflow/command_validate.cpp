@@ -18,7 +18,8 @@ int command_validate(const Args& args) {
   Session session(line.positionals[0], line.graph_params(), {line.all("plugin-path")});
   const ValidatedGraph& graph = session.graph();
   std::cout << line.positionals[0] << ": valid (" << graph.nodes.size() << " nodes, " << graph.edges.size() << " edges, "
-            << graph.passes << (graph.passes == 1 ? " pass" : " passes");
+            << (graph.has_until ? "up to " : "") << graph.passes << (graph.passes == 1 ? " pass" : " passes");
+  if (graph.has_until) std::cout << " until " << graph.nodes[graph.until_node].id << "." << graph.until_port;
   if (graph.tracks()) std::cout << "; tracks across scans, " << graph.tracking.passes << " with a prior";
   std::cout << ")\n";
   return 0;

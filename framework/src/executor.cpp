@@ -218,6 +218,11 @@ RunResult Executor::run(const RunOptions& options) {
     run_pass(pass, pass_result, result.passes.empty() ? nullptr : &result.passes.back(), options);
     pass_result.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - pass_start).count();
     result.passes.push_back(std::move(pass_result));
+    if (graph_->has_until) {
+      const auto& produced = result.passes.back().outputs[graph_->until_node];
+      const auto it = produced.find(graph_->until_port);
+      if (it != produced.end() && !it->second.empty() && it->second.get<bool>()) break;
+    }
   }
   result.total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return result;

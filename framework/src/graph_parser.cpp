@@ -44,6 +44,7 @@ class Parser {
       if (key == "graph") graph.name = scalar(value, "graph");
       else if (key == "doc") graph.doc = scalar(value, "doc");
       else if (key == "passes") parse_passes(value, graph);
+      else if (key == "until") graph.until = port_ref(scalar(value, "until"), value, "condition");
       else if (key == "params") parse_params(value, graph);
       else if (key == "nodes") parse_nodes(value, graph);
       else if (key == "edges") parse_edges(value, graph);
@@ -51,7 +52,7 @@ class Parser {
       else if (key == "tracking") parse_tracking(value, graph);
       else
         fail(entry.first, "unknown top-level key '" + key +
-                              "' (expected graph, doc, passes, params, nodes, edges, outputs, tracking)");
+                              "' (expected graph, doc, passes, until, params, nodes, edges, outputs, tracking)");
     }
     if (!root["nodes"]) fail(root, "the graph has no 'nodes'");
     if (!diagnostics_.empty()) throw GraphError(diagnostics_);

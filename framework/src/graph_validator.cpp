@@ -36,6 +36,7 @@ class Validator {
     resolve_edges();
     check_inputs_fed();
     resolve_outputs();
+    resolve_until();
     if (problems_.list.empty()) validate_tracking(graph_, result_, problems_.list);
     if (problems_.list.empty()) order_nodes();
     if (!problems_.list.empty()) throw GraphError(problems_.list);
@@ -218,6 +219,33 @@ class Validator {
           fail(node.where, "input '" + port.name + "' (" + port_type_name(port.type) + ") has no source", node.id);
       }
     }
+  }
+
+  // `until: node.port`: a boolean output, and more than one pass to end early.
+  void resolve_until() {
+    if (!graph_.until) return;
+    const PortRef& until = *graph_.until;
+    if (!node_index_.count(until.node)) {
+      std::vector<std::string> ids;
+      for (const auto& n : graph_.nodes) ids.push_back(n.id);
+      fail(until.where, "until: no node '" + until.node + "'" + did_you_mean(until.node, ids));
+      return;
+    }
+    std::size_t index = 0;
+    const ValidatedNode* node = lookup(until, index);
+    if (!node) return;
+    const PortSpec* port = node->type->contract.find_output(until.port);
+    if (!port || port->type != PortType::Boolean) {
+      fail(until.where, "until: '" + until.text() + "' must be a boolean output", node->id);
+      return;
+    }
+    if (graph_.passes < 2) {
+      fail(until.where, "'until' has no effect: the graph runs one pass (set 'passes' above 1)", node->id);
+      return;
+    }
+    result_.has_until = true;
+    result_.until_node = index;
+    result_.until_port = port->name;
   }
 
   void resolve_outputs() {

@@ -34,7 +34,10 @@
 // reaching higher than the model could from the floor is refused.
 // Each hypothesis is scored by its shape and by the share of the model's
 // visible side that candidate points confirm; the best is refined by
-// registration.icp_cloud and judged by verification.model_coverage.
+// registration.icp_cloud and judged by verification.model_coverage. The
+// runner-up is the best of the others that lie elsewhere or turn another
+// way (`runner_up_apart_m`, `runner_up_apart_deg`): what a graph tries next
+// when the best is not confirmed (geometry.next_hypothesis).
 //
 //   - id: hypotheses
 //     type: registration.ladder_axis
@@ -86,6 +89,9 @@ class LadderAxis : public Node {
     c.output("score", PortType::Scalar, "its score: shape, times the share of the visible model the candidates confirm");
     c.output("found", PortType::Boolean, "whether any cluster fits");
     c.output("hypotheses", PortType::Integer, "hypotheses made");
+    c.output("runner_up", PortType::Pose, "T_sensor_model of the best hypothesis apart from the best (identity if none)");
+    c.output("runner_up_score", PortType::Scalar, "its score (0 if none)");
+    c.output("has_runner_up", PortType::Boolean, "whether there is a runner-up");
     ClusterTolerance::declare(c, 0.06);
     c.integer("min_points", 40, "smallest cluster considered").range(3, 1e9);
     c.real("max_lean_deg", 30, "largest angle between the ladder's long axis and up (gravity prior)").range(0, 90).with_unit("deg");
@@ -104,6 +110,8 @@ class LadderAxis : public Node {
            "rails and rungs, a box's or a panel's is not").range(0, 1);
     c.real("short_face_weight", 0.3, "a short face's shape score is weighed by this: its ends unseen, it is weaker evidence than a "
            "whole ladder").range(0, 1);
+    c.real("runner_up_apart_m", 0.2, "the runner-up's mid-rail point is at least this far from the best's...").range(0, 100).with_unit("m");
+    c.real("runner_up_apart_deg", 20, "... or it is turned at least this far from it").range(0, 180).with_unit("deg");
     c.string("search", std::string("grid"),
              "how a posed model point finds a candidate point within reach: grid (stops at the first) or flann (the k-d "
              "tree's nearest); the same scores");
@@ -118,6 +126,8 @@ class LadderAxis : public Node {
     min_height_fraction_ = p.real("min_height_fraction");
     min_height_m_ = p.real("min_height_m");
     max_overreach_ = p.real("max_overreach_m");
+    runner_up_apart_m_ = p.real("runner_up_apart_m");
+    runner_up_apart_ = p.real("runner_up_apart_deg") * M_PI / 180.0;
     max_rail_angle_ = p.real("max_rail_angle_deg") * M_PI / 180.0;
     single_rails_ = p.boolean("single_rails");
     level_rungs_ = p.boolean("level_rungs");
@@ -237,12 +247,15 @@ class LadderAxis : public Node {
       return static_cast<double>(hits) / static_cast<double>(sample.size());
     };
 
-    Pose best_pose;
-    double best_score = 0;
+    struct Hypothesis {
+      Eigen::Matrix4d T;
+      double score;
+      const char* kind;
+    };
+    std::vector<Hypothesis> made_hypotheses;
     std::int64_t made = 0;
     // `axis_point` is on the ladder's middle line; the points seen reach
     // from `low` to `high` along `up` from it.
-    const char* best_kind = "none";
     const auto consider = [&](const char* kind, Eigen::Vector3d x, Eigen::Vector3d up, const Eigen::Vector3d& axis_point,
                               double low, double high, double shape_score) {
       // The face's normal stays; x becomes the level direction in the face, up the one square to it.
@@ -255,8 +268,7 @@ class LadderAxis : public Node {
       if (up.cross(x).dot(-axis_point) < 0) x = -x;  // the climbing face toward the sensor
       const Eigen::Matrix4d T = frame(x, up, axis_point + foot * up);
       ++made;
-      const double score = shape_score * (0.1 + confirmed_share(T));
-      if (score > best_score) best_score = score, best_pose.matrix = T, best_kind = kind;
+      made_hypotheses.push_back({T, shape_score * (0.1 + confirmed_share(T)), kind});
     };
     const auto height_score = [&](double height) { return std::min(1.0, height / size.height); };
 
@@ -328,12 +340,35 @@ class LadderAxis : public Node {
         consider("lone rail", x, r.up, axis_point, r.bottom, r.top, 0.3 * height_score(r.height()));
       }
 
-    char line[160];
-    std::snprintf(line, sizeof(line), "%lld hypotheses from %zu upright cluster(s); best: %s, score %.2f",
-                  static_cast<long long>(made), uprights.size(), best_kind, best_score);
+    // The first of equal scores wins, as the hypotheses were made in a fixed order.
+    const Hypothesis* best = nullptr;
+    for (const auto& h : made_hypotheses)
+      if (h.score > 0 && (!best || h.score > best->score)) best = &h;
+    const Hypothesis* runner_up = nullptr;
+    if (best) {
+      const double mid = 0.5 * size.height;
+      const Eigen::Vector3d best_mid = best->T.block<3, 1>(0, 3) + mid * best->T.block<3, 1>(0, 2);
+      for (const auto& h : made_hypotheses) {
+        if (&h == best || h.score <= 0 || (runner_up && h.score <= runner_up->score)) continue;
+        const Eigen::Vector3d h_mid = h.T.block<3, 1>(0, 3) + mid * h.T.block<3, 1>(0, 2);
+        const Eigen::Matrix3d turn = best->T.block<3, 3>(0, 0).transpose() * h.T.block<3, 3>(0, 0);
+        const double angle = std::acos(std::clamp(0.5 * (turn.trace() - 1.0), -1.0, 1.0));
+        if ((h_mid - best_mid).norm() >= runner_up_apart_m_ || angle >= runner_up_apart_) runner_up = &h;
+      }
+    }
+    char line[200];
+    std::snprintf(line, sizeof(line), "%lld hypotheses from %zu upright cluster(s); best: %s, score %.2f; runner-up: %s, score %.2f",
+                  static_cast<long long>(made), uprights.size(), best ? best->kind : "none", best ? best->score : 0.0,
+                  runner_up ? runner_up->kind : "none", runner_up ? runner_up->score : 0.0);
     context.note(line);
+    Pose best_pose, runner_up_pose;
+    if (best) best_pose.matrix = best->T;
+    if (runner_up) runner_up_pose.matrix = runner_up->T;
     context.output("pose", best_pose);
-    context.output("score", best_score);
+    context.output("score", best ? best->score : 0.0);
+    context.output("runner_up", runner_up_pose);
+    context.output("runner_up_score", runner_up ? runner_up->score : 0.0);
+    context.output("has_runner_up", runner_up != nullptr);
     context.output("found", made > 0);
     context.output("hypotheses", made);
   }
@@ -342,6 +377,7 @@ class LadderAxis : public Node {
   ClusterTolerance tolerance_;
   double max_lean_ = 0.5, width_tolerance_ = 0.35, min_height_fraction_ = 0.3, min_height_m_ = 1.0;
   double max_overreach_ = 0.6, max_rail_angle_ = 0.17;
+  double runner_up_apart_m_ = 0.2, runner_up_apart_ = 0.35;
   int min_points_ = 40;
   bool single_rails_ = false, level_rungs_ = false;
   double min_face_height_ = 0;

@@ -3,7 +3,8 @@
 // mounted upside down with gravity given, a ladder half behind a drum, and
 // tall fixed ladders seen close up, inside a round tower and on a flat wall
 // (cut short by the field of view; box tops taken for no floor), and a free
-// ladder seen by a sparse 64-ring lidar. Poses are checked
+// ladder seen by a sparse 64-ring lidar, and one found only by the rough
+// search's runner-up. Poses are checked
 // against the simulator's truth; a wrong pose must never be reported found.
 #include <gtest/gtest.h>
 
@@ -26,6 +27,7 @@ struct Outcome {
   eval::PoseError error;
   std::string reason;
   nlohmann::json gravity, origin;
+  std::size_t passes = 0;
 };
 
 // Simulates `scene_yaml`, writes its scan (and its ladder's model when the
@@ -48,6 +50,7 @@ Outcome run_on_scene(const std::string& scene_yaml, const std::string& name, std
   const RunResult result = executor.run();
   Outcome o;
   o.found = result.output(graph, "found").get<bool>();
+  o.passes = result.passes.size();
   o.reason = result.output(graph, "reason").get<std::string>();
   o.gravity = nlohmann::json::parse(result.output(graph, "gravity").get<std::string>());
   o.origin = nlohmann::json::parse(result.output(graph, "origin").get<std::string>());
@@ -240,4 +243,27 @@ TEST(LadderAttitude, AFreeLadderThreeMetresFromASparseLidar) {
       "ladders:\n  - {position_m: [3.0, 0.6], yaw_deg: 95, lean_deg: 8}\n",
       "sparse");
   expect_right_pose(o, "64 rings, 3 m");
+}
+
+// A fixed ladder on a tower's wall, from a 128-ring lidar pitched and
+// rolled 30 deg: the rough search's best hypothesis (pipes and a box's
+// edge in front of the wall) is not confirmed, and pass 3 finds the ladder
+// from the runner-up.
+TEST(LadderAttitude, ALadderFoundFromTheRunnerUpHypothesis) {
+  const Outcome o = run_on_scene(
+      "name: runner_up\nseed: 815771\n"
+      "sensor: {type: spinning_lidar, height_m: 1.086, roll_deg: -30.14, pitch_deg: 31.982, yaw_deg: -116.378, "
+      "noise_sigma_m: 0.009, rings: 128, vertical_fov_deg: 45, columns: 2048}\n"
+      "room: {shape: round, center_m: [0.207, -0.439], radius_m: 1.552, height_m: 5.887}\n"
+      "objects:\n"
+      "  - {type: pipe, from_m: [1.127, -0.983, 0.815], to_m: [0.969, 0.205, 0.815], radius_m: 0.09}\n"
+      "  - {type: pipe, from_m: [1.886, -1.692, 1.988], to_m: [0.171, 0.44, 1.988], radius_m: 0.095}\n"
+      "  - {type: pipe, from_m: [-1.379, -2.231, 2.112], to_m: [0.614, -0.169, 2.112], radius_m: 0.096}\n"
+      "  - {type: pipe, from_m: [0.419, -1.069, 0.975], to_m: [1.634, 0.996, 0.975], radius_m: 0.076}\n"
+      "  - {type: box, center_m: [1.245, -0.353, 0.196], size_m: [0.568, 0.534, 0.391], yaw_deg: 32.232}\n"
+      "  - {type: box, center_m: [0.296, -1.254, 0.38], size_m: [0.821, 0.475, 0.761], yaw_deg: 46.85}\n"
+      "ladders:\n  - {position_m: [-0.639, 0.554], mounting: fixed, wall: round, standoff_m: 0.199, model: {height_m: 4.887}}\n",
+      "runner_up");
+  expect_right_pose(o, "runner-up");
+  EXPECT_EQ(o.passes, 3u) << "found before the runner-up was tried: the test no longer shows it";
 }

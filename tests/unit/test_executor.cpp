@@ -168,3 +168,37 @@ outputs: {cloud: sink.cloud}
   EXPECT_FALSE(pass2[2].reused);  // runs_every_pass(), and its input changed
   EXPECT_EQ(run.output("cloud", 1), run.output("cloud", 2));
 }
+
+// `until`: the passes end after the first one whose condition is true; the
+// result holds the passes that ran, and the last is the answer.
+TEST(Executor, UntilEndsThePassesOnceItsConditionHolds) {
+  const auto run = run_yaml(R"(passes: 5
+until: acc.reached
+nodes:
+  - id: acc
+    type: testing.accumulate
+    params: {start: 10, step: 5, threshold: 20}
+edges:
+  - {from: acc.out, to: acc.previous, feedback: true, initial: null}
+outputs:
+  value: acc.out
+)");
+  ASSERT_EQ(run.result.passes.size(), 3u);  // 10, 15, 20: true after the third
+  EXPECT_DOUBLE_EQ(run.output("value", 3).get<double>(), 20.0);
+}
+
+TEST(Executor, UntilNeverTrueRunsEveryPass) {
+  const auto run = run_yaml(R"(passes: 4
+until: acc.reached
+nodes:
+  - id: acc
+    type: testing.accumulate
+    params: {start: 10, step: 5, threshold: 1000}
+edges:
+  - {from: acc.out, to: acc.previous, feedback: true, initial: null}
+outputs:
+  value: acc.out
+)");
+  ASSERT_EQ(run.result.passes.size(), 4u);
+  EXPECT_DOUBLE_EQ(run.output("value", 4).get<double>(), 25.0);
+}

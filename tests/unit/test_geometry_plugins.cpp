@@ -52,3 +52,42 @@ TEST(ComposePoses, MultipliesInOrderAndInverts) {
   pose = run("geometry.compose_poses", params, {{"a", Value::of(b)}, {"b", Value::of(b)}}).at("pose").get<Pose>();
   EXPECT_TRUE(pose.matrix.isApprox(Eigen::Matrix4d::Identity(), 1e-12));
 }
+
+// After pass 2 (the default) an unconfirmed pose gives way to the runner-up,
+// once; a confirmed one, or none left to try, ends the passes.
+TEST(NextHypothesis, TriesTheRunnerUpOnceWhenThePoseIsNotConfirmed) {
+  Pose pose, runner_up;
+  pose.matrix(0, 3) = 1;
+  runner_up.matrix(0, 3) = 2;
+  Params params;
+  const auto at = [&](int pass, bool confirmed, bool has_runner_up) {
+    return run_single_node(test::registry(), "geometry.next_hypothesis", params,
+                           {{"confirmed", Value::of(confirmed)},
+                            {"pose", Value::of(pose)},
+                            {"runner_up", Value::of(runner_up)},
+                            {"has_runner_up", Value::of(has_runner_up)}},
+                           pass);
+  };
+  const auto next_x = [](const std::map<std::string, Value>& out) { return out.at("next").get<Pose>().matrix(0, 3); };
+  auto out = at(1, false, true);  // the rough pass: refined next
+  EXPECT_EQ(next_x(out), 1.0);
+  EXPECT_FALSE(out.at("done").get<bool>());
+  out = at(2, false, true);  // the best is not confirmed: the runner-up
+  EXPECT_EQ(next_x(out), 2.0);
+  EXPECT_FALSE(out.at("done").get<bool>());
+  EXPECT_TRUE(out.at("tried_runner_up").get<bool>());
+  out = at(2, true, true);  // confirmed: done, the pose kept
+  EXPECT_EQ(next_x(out), 1.0);
+  EXPECT_TRUE(out.at("done").get<bool>());
+  out = at(2, false, false);  // nothing else to try
+  EXPECT_EQ(next_x(out), 1.0);
+  EXPECT_TRUE(out.at("done").get<bool>());
+  out = at(3, false, true);  // the runner-up was tried: done
+  EXPECT_TRUE(out.at("done").get<bool>());
+  EXPECT_FALSE(out.at("tried_runner_up").get<bool>());
+  // Tracking: the global search skipped, no runner-up input at all.
+  out = run_single_node(test::registry(), "geometry.next_hypothesis", params,
+                        {{"confirmed", Value::of(false)}, {"pose", Value::of(pose)}}, 2);
+  EXPECT_EQ(next_x(out), 1.0);
+  EXPECT_TRUE(out.at("done").get<bool>());
+}

@@ -94,6 +94,29 @@ TEST(LadderAxis, StandsALadderWhoseFootIsHiddenOnTheFloor) {
                    .get<bool>());
 }
 
+// Two ladders: the whole one is the best, the one half hidden (its lower
+// half behind a box) the runner-up; alone, a ladder has no runner-up.
+TEST(LadderAxis, GivesTheBestHypothesisElsewhereAsTheRunnerUp) {
+  const Model model = ladder_model();
+  const Eigen::Matrix4d whole = facing_pose(2.5, 0.3, 90, -1.2), half = facing_pose(3.0, -1.5, 70, -1.2);
+  PointCloud scan = visible_scan(model, whole);
+  Params params;
+  const auto alone = run("registration.ladder_axis", params,
+                         {{"candidates", Value::of(scan)}, {"model", Value::of(model)}, {"floor_z", Value::of(-1.2)}});
+  ASSERT_TRUE(alone.at("found").get<bool>());
+  EXPECT_FALSE(alone.at("has_runner_up").get<bool>());
+  EXPECT_EQ(alone.at("runner_up_score").get<double>(), 0.0);
+  for (const auto& p : visible_scan(model, half).points)
+    if (p.z() > 0.0) scan.points.push_back(p);
+  const auto out = run("registration.ladder_axis", params,
+                       {{"candidates", Value::of(scan)}, {"model", Value::of(model)}, {"floor_z", Value::of(-1.2)}});
+  ASSERT_TRUE(out.at("has_runner_up").get<bool>());
+  EXPECT_LT((out.at("pose").get<Pose>().matrix.topRightCorner<3, 1>() - whole.topRightCorner<3, 1>()).norm(), 0.05);
+  EXPECT_LT((out.at("runner_up").get<Pose>().matrix.topRightCorner<3, 1>() - half.topRightCorner<3, 1>()).norm(), 0.05);
+  EXPECT_GT(out.at("score").get<double>(), out.at("runner_up_score").get<double>());
+  EXPECT_GT(out.at("runner_up_score").get<double>(), 0.0);
+}
+
 TEST(LadderAxis, ALoneRailIsAHypothesisOnlyWhenAskedFor) {
   const Model model = ladder_model();
   // Edge on, leaning: the sensor looks along the rungs and sees the near rail.

@@ -26,9 +26,11 @@ TEST(PluginRegistry, NodeKeepsItsLibraryLoaded) {
   contract.optional_input("previous", PortType::Scalar, "");
   contract.output("out", PortType::Scalar, "");
   contract.output("pass", PortType::Integer, "");
+  contract.output("reached", PortType::Boolean, "");
   Params params;
   params.set("start", 4.0);
   params.set("step", 1.0);
+  params.set("threshold", 10.0);
   node->configure(params);
   ProcessContext context(contract, 1, {});
   node->process(context);

@@ -86,6 +86,9 @@ struct GraphDef {
   std::string doc;
   int passes = 1;
   SourceLocation passes_where;
+  // `until: node.port`, a boolean output: no further pass runs after one
+  // that ends with it true.
+  std::optional<PortRef> until;
   std::vector<GraphParamDef> params;
   std::vector<NodeDef> nodes;
   std::vector<EdgeDef> edges;

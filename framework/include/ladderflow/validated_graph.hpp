@@ -56,6 +56,10 @@ struct LADDERFLOW_API ValidatedGraph {
   std::string file;
   std::string name;
   int passes = 1;
+  // `until`: the boolean output that ends the passes early when true.
+  bool has_until = false;
+  std::size_t until_node = 0;
+  std::string until_port;
   std::vector<ValidatedNode> nodes;
   std::vector<Connection> edges;
   std::vector<std::size_t> order;  // topological, feedback edges left out
