@@ -80,8 +80,8 @@ class LadderAxis : public Node {
                      "more candidates, clustered on their own: the points of the planes plane removal kept "
                      "(a ladder whose cluster touches clutter is still alone on its plane)");
     c.optional_input("noise_sigma", PortType::Scalar,
-                     "measured range noise (filters.remove_planes): a short face may be thicker by 3.3 sigma, in "
-                     "quadrature (NaN: none)");
+                     "measured range noise (filters.remove_planes): a short face may be thicker by 3.3 sigma, and a "
+                     "cluster split along its planes takes points 2 sigma further off them, both in quadrature (NaN: none)");
     c.optional_input("attached", PortType::Cloud,
                      "points of clusters too thick or wide for a ladder (filters.remove_large_clusters' removed_points): "
                      "each is split along its planes, where a ladder bolted to a wall lies apart from it");
@@ -116,6 +116,37 @@ class LadderAxis : public Node {
              "how a posed model point finds a candidate point within reach: grid (stops at the first) or flann (the k-d "
              "tree's nearest); the same scores");
     return c;
+  }
+
+  // A plane through a drum or a pipe cuts it in two parallel lines, rails
+  // to a ladder's eye; a ladder bolted to a wall has its brackets and the
+  // wall behind its face, none of its cluster in front of it. So a piece
+  // split off a cluster is no face when more than a quarter as many of the
+  // cluster's points bulge out of it toward the sensor (at the origin),
+  // within its outline and 0.3 m of it.
+  static bool bulges_in_front(const PointCloud& piece, const std::vector<int>& indices, const Eigen::Vector4f& plane,
+                              const Upright& cluster, float band) {
+    Eigen::Vector3f normal = plane.head<3>();
+    float offset = plane[3];
+    if (offset < 0) normal = -normal, offset = -offset;  // positive toward the sensor
+    Eigen::Vector3f across = normal.cross(Eigen::Vector3f::UnitZ());
+    if (across.norm() < 1e-3f) return false;
+    across.normalize();
+    const Eigen::Vector3f along = across.cross(normal);
+    Eigen::Vector2f low(std::numeric_limits<float>::max(), std::numeric_limits<float>::max()), high = -low;
+    for (int k : indices) {
+      const Eigen::Vector2f q(across.dot(piece.points[k]), along.dot(piece.points[k]));
+      low = low.cwiseMin(q), high = high.cwiseMax(q);
+    }
+    std::size_t in_front = 0;
+    for (int k : cluster.indices) {
+      const Eigen::Vector3f& p = cluster.cloud->points[k];
+      const float distance = normal.dot(p) + offset;
+      if (distance <= band || distance > 0.3f) continue;
+      const Eigen::Vector2f q(across.dot(p), along.dot(p));
+      if ((q.array() >= low.array()).all() && (q.array() <= high.array()).all()) ++in_front;
+    }
+    return in_front * 4 > indices.size();
   }
 
   void configure(const Params& p) override {
@@ -192,7 +223,11 @@ class LadderAxis : public Node {
     // A ladder bolted to a wall keeps its brackets (and the wall's stray
     // returns) in its cluster, which is then too wide or too thick to be a
     // ladder; its rails and rungs still lie in one plane of their own.
-    // Each such cluster is split along its dominant plane, once.
+    // Each such cluster is split along its dominant plane, once. A noisy
+    // lidar spreads the face's points off that plane: 2 sigma of range
+    // noise, in quadrature, keeps them on it.
+    const float split_distance =
+        static_cast<float>(std::isfinite(noise_sigma) ? std::hypot(0.03, 2 * noise_sigma) : 0.03);
     std::vector<const Upright*> to_split;
     for (const auto& u : uprights) to_split.push_back(&u);
     std::vector<Upright> attached;
@@ -212,17 +247,17 @@ class LadderAxis : public Node {
       for (int k : u.indices) points.push_back(u.cloud->points[k]);
       // Up to three planes: a curved wall's flattest strip may come first.
       for (int attempt = 0; attempt < 3 && points.size() >= static_cast<std::size_t>(min_points_); ++attempt) {
-        const auto plane = PlaneRansac(points).fit(0.03f, 200, 7 + 31 * i + static_cast<std::uint64_t>(attempt));
+        const auto plane = PlaneRansac(points).fit(split_distance, 200, 7 + 31 * i + static_cast<std::uint64_t>(attempt));
         if (!plane) break;
         PointCloud inliers;
         std::vector<Eigen::Vector3f> rest;
         for (const auto& p : points)
-          (std::abs(plane->head<3>().dot(p) + (*plane)[3]) < 0.03f ? inliers.points : rest).push_back(p);
+          (std::abs(plane->head<3>().dot(p) + (*plane)[3]) < split_distance ? inliers.points : rest).push_back(p);
         points.swap(rest);
         if (std::abs((*plane)[2]) > std::sin(max_lean_)) continue;  // a ladder's face is upright
         split_sources.push_back(std::make_unique<PointCloud>(std::move(inliers)));
         for (auto& c : euclidean_clusters(*split_sources.back(), tolerance_.m, min_points_, tolerance_.per_m, Clustering::grid, threads))
-          keep_upright(*split_sources.back(), std::move(c), split);
+          if (!bulges_in_front(*split_sources.back(), c, *plane, u, split_distance)) keep_upright(*split_sources.back(), std::move(c), split);
       }
     }
     for (auto& v : split) uprights.push_back(std::move(v));

@@ -267,3 +267,25 @@ TEST(LadderAttitude, ALadderFoundFromTheRunnerUpHypothesis) {
   expect_right_pose(o, "runner-up");
   EXPECT_EQ(o.passes, 3u) << "found before the runner-up was tried: the test no longer shows it";
 }
+
+// No ladder: a drum 2 m away, seen by a 128-ring lidar pitched 25 deg and
+// rolled 18 deg, with 1.4 cm of range noise. A plane through the drum
+// (whose cluster is too thick for a ladder and is split along its planes)
+// leaves a strip of its front that looks like a short view of a ladder's
+// face, with the rest of the drum bulging in front of it. It must not be
+// reported found.
+TEST(LadderAttitude, ADrumIsNoLadderToANoisyTiltedLidar) {
+  const Outcome o = run_on_scene(
+      "name: drum\nseed: 823654\n"
+      "sensor: {type: spinning_lidar, height_m: 0.908, roll_deg: 18.265, pitch_deg: 25.173, yaw_deg: -0.802, "
+      "noise_sigma_m: 0.014, rings: 128, vertical_fov_deg: 45, columns: 2048}\n"
+      "room: {x_m: [-2.71, 3.496], y_m: [-1.516, 2.497], wall_height_m: 5.431}\n"
+      "objects:\n"
+      "  - {type: box, center_m: [-0.493, 1.005, 0.409], size_m: [0.569, 0.659, 0.819], yaw_deg: 137.405}\n"
+      "  - {type: pipe, from_m: [3.255, -0.845, 1.069], to_m: [3.024, 0.501, 1.069], radius_m: 0.095}\n"
+      "  - {type: box, center_m: [2.634, 1.211, 0.157], size_m: [0.472, 0.315, 0.314], yaw_deg: 155.434}\n"
+      "  - {type: drum, center_m: [1.978, -0.437], radius_m: 0.26, height_m: 0.695}\n"
+      "ladders: []\n",
+      "drum");
+  EXPECT_FALSE(o.found) << o.reason;
+}

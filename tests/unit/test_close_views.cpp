@@ -311,6 +311,36 @@ TEST(LadderAxis, AShortViewOfALadderOnItsWallIsSplitFromIt) {
   EXPECT_LT(pose(0, 3), 0.8);
 }
 
+// The same, from a noisy lidar: 2.4 cm of range noise (along x, the line
+// of sight) spreads the face over 3 cm of its plane. With the noise
+// measured (`noise_sigma`), the split takes the face whole.
+TEST(LadderAxis, ANoisyLadderOnItsWallIsSplitFromItByItsMeasuredNoise) {
+  const Model model = ladder_model();
+  PointCloud attached;
+  add_ladder_front(attached, 0.7, -0.3, 0.3);
+  for (double y = -0.6; y <= 0.6; y += 0.01)
+    for (double z = -0.3; z < 0.3; z += 0.02) attached.points.emplace_back(0.92, y, z);  // the wall
+  for (double side : {-0.2375, 0.2375})
+    for (double x = 0.72; x < 0.92; x += 0.01)
+      for (double z : {-0.2, 0.1}) attached.points.emplace_back(x, side, z);  // brackets
+  std::mt19937 rng(7);
+  std::normal_distribution<float> noise(0.0f, 0.024f);
+  for (auto& p : attached.points) p.x() += noise(rng);
+  Params params;
+  params.set("tolerance_m", 0.08);
+  params.set("min_face_height_m", 0.35);
+  std::map<std::string, Value> inputs{{"candidates", Value::of(PointCloud{})}, {"attached", Value::of(attached)},
+                                      {"model", Value::of(model)}, {"floor_z", Value::of(-1.2)}};
+  EXPECT_FALSE(run("registration.ladder_axis", params, inputs).at("found").get<bool>());  // split at 3 cm: in pieces
+  inputs["noise_sigma"] = Value::of(0.024);
+  const auto out = run("registration.ladder_axis", params, inputs);
+  ASSERT_TRUE(out.at("found").get<bool>());
+  const Eigen::Matrix4d pose = out.at("pose").get<Pose>().matrix;
+  EXPECT_NEAR(pose(1, 3), 0.0, 0.03);
+  EXPECT_GT(pose(0, 3), 0.68);
+  EXPECT_LT(pose(0, 3), 0.82);
+}
+
 // A panel as wide and as tall as the ladder's band, seen face on: flat,
 // upright, but solid. With max_face_fill a short face must be mostly open.
 TEST(LadderAxis, ASolidPanelIsNoShortFace) {
