@@ -15,7 +15,9 @@
 #     and verified:
 #     `found` is false when the scan does not confirm enough of the model.
 #   Pass 3, only when pass 2's pose is not confirmed (`until`): the same
-#     fine steps from the rough search's runner-up (geometry.next_hypothesis).
+#     fine steps from the rough search's runner-up (geometry.next_hypothesis);
+#     when that is not confirmed either, the result is the runner-up's.
+#     `rough_pose` is the pose the last fine pass started from.
 # The rough branch does not depend on the feedback, so pass 2 reuses it.
 graph: ladder
 doc: Rough ladder hypotheses from cluster shape under gravity and floor priors, fine point-to-plane ICP, verification.
@@ -153,7 +155,7 @@ edges:
   - level.sensor_from_level -> to_sensor.a
   - verify.pose -> to_sensor.b
   - level.sensor_from_level -> rough_to_sensor.a
-  - hypotheses.pose -> rough_to_sensor.b
+  - start.pose -> rough_to_sensor.b
   - model.model -> describe.model
   - to_sensor.pose -> describe.pose
   - level.level_from_sensor -> describe.level_from_sensor

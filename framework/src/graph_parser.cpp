@@ -44,7 +44,7 @@ class Parser {
       if (key == "graph") graph.name = scalar(value, "graph");
       else if (key == "doc") graph.doc = scalar(value, "doc");
       else if (key == "passes") parse_passes(value, graph);
-      else if (key == "until") graph.until = port_ref(scalar(value, "until"), value, "condition");
+      else if (key == "until") graph.until = port_ref(scalar(value, "until"), value, "until");
       else if (key == "params") parse_params(value, graph);
       else if (key == "nodes") parse_nodes(value, graph);
       else if (key == "edges") parse_edges(value, graph);
@@ -229,7 +229,8 @@ class Parser {
     ref.where = at(where);
     const std::size_t dot = text.find('.');
     if (dot == std::string::npos || dot == 0 || dot + 1 == text.size()) {
-      fail(where, std::string("edge ") + role + " '" + text + "' must be written node.port");
+      fail(where, (std::string(role) == "until" ? std::string("until") : std::string("edge ") + role) + " '" + text +
+                      "' must be written node.port");
       return ref;
     }
     ref.node = text.substr(0, dot);

@@ -106,6 +106,10 @@ void validate_tracking(const GraphDef& definition, ValidatedGraph& graph, std::v
   }
   for (const auto& entry : tracking.skip) {
     const std::size_t node = graph.node_index(entry.first);
+    if (graph.has_until && graph.until_node == node)
+      fail(entry.second,
+           "tracking: skip names '" + entry.first + "', whose output '" + graph.until_port + "' is the graph's 'until'",
+           entry.first);
     for (const Connection& connection : graph.edges)
       if (connection.next_scan && connection.condition_node == node)
         fail(entry.second, "tracking: skip names '" + entry.first + "', which decides whether the next scan gets a prior",

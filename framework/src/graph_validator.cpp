@@ -225,10 +225,13 @@ class Validator {
   void resolve_until() {
     if (!graph_.until) return;
     const PortRef& until = *graph_.until;
+    if (until.node.empty()) return;  // malformed: the parser said so
     if (!node_index_.count(until.node)) {
       std::vector<std::string> ids;
       for (const auto& n : graph_.nodes) ids.push_back(n.id);
-      fail(until.where, "until: no node '" + until.node + "'" + did_you_mean(until.node, ids));
+      // A node of unknown type was reported already.
+      if (std::find(ids.begin(), ids.end(), until.node) == ids.end())
+        fail(until.where, "until: no node '" + until.node + "'" + did_you_mean(until.node, ids));
       return;
     }
     std::size_t index = 0;

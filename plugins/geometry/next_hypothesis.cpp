@@ -5,7 +5,11 @@
 // to the global search's runner-up, once, and with none left there is
 // nothing more to try. So a scan whose best hypothesis is wrong (a post, a
 // door frame beside the ladder) is not given up while a second one stands,
-// and one whose best is confirmed costs no more than before.
+// and one whose best is confirmed costs no more than before. When the
+// runner-up is not confirmed either, the last pass's result, the
+// runner-up's, is the graph's: `found` false, its reason the runner-up's.
+// The graph's `passes` must exceed `runner_up_after_pass` for the
+// runner-up to be tried.
 //
 //   - id: next
 //     type: geometry.next_hypothesis
@@ -47,7 +51,8 @@ class NextHypothesis : public Node {
     const int pass = context.pass();
     const bool take_runner_up = !confirmed && pass == switch_pass_ && runner_up;
     context.set_output("next", context.input_value(take_runner_up ? "runner_up" : "pose"));
-    context.output("done", confirmed || (pass >= switch_pass_ && !take_runner_up));
+    // Not before the switch: a pass before it (the rough one) is refined whatever it says.
+    context.output("done", pass >= switch_pass_ && (confirmed || !take_runner_up));
     context.output("tried_runner_up", take_runner_up);
     if (take_runner_up) context.note("not confirmed: the next pass tries the runner-up");
   }

@@ -216,7 +216,9 @@ class LadderAxis : public Node {
     std::vector<std::unique_ptr<PointCloud>> split_sources;  // outlive the uprights that point into them
     for (const PointCloud* source : {&cloud, planar}) {
       if (!source) continue;
-      for (auto& c : euclidean_clusters(*source, tolerance_.m, min_points_, tolerance_.per_m, Clustering::grid, threads))
+      PointCloud squeezed;
+      for (auto& c : euclidean_clusters(tolerance_.linked(*source, squeezed), tolerance_.m, min_points_, tolerance_.per_m,
+                                        Clustering::grid, threads))
         keep_upright(*source, std::move(c), uprights);
     }
 
@@ -225,9 +227,10 @@ class LadderAxis : public Node {
     // ladder; its rails and rungs still lie in one plane of their own.
     // Each such cluster is split along its dominant plane, once. A noisy
     // lidar spreads the face's points off that plane: 2 sigma of range
-    // noise, in quadrature, keeps them on it.
+    // noise, in quadrature, keeps them on it; never over 8 cm, clear of
+    // a wall 15 cm behind.
     const float split_distance =
-        static_cast<float>(std::isfinite(noise_sigma) ? std::hypot(0.03, 2 * noise_sigma) : 0.03);
+        static_cast<float>(std::isfinite(noise_sigma) ? std::min(0.08, std::hypot(0.03, 2 * noise_sigma)) : 0.03);
     std::vector<const Upright*> to_split;
     for (const auto& u : uprights) to_split.push_back(&u);
     std::vector<Upright> attached;

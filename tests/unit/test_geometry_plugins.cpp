@@ -85,9 +85,16 @@ TEST(NextHypothesis, TriesTheRunnerUpOnceWhenThePoseIsNotConfirmed) {
   out = at(3, false, true);  // the runner-up was tried: done
   EXPECT_TRUE(out.at("done").get<bool>());
   EXPECT_FALSE(out.at("tried_runner_up").get<bool>());
-  // Tracking: the global search skipped, no runner-up input at all.
+  out = at(1, true, true);  // confirmed in the rough pass: refined all the same
+  EXPECT_FALSE(out.at("done").get<bool>());
+  // Tracking (one pass, the global search skipped): no runner-up input at all.
+  for (bool confirmed : {true, false}) {
+    out = run_single_node(test::registry(), "geometry.next_hypothesis", params,
+                          {{"confirmed", Value::of(confirmed)}, {"pose", Value::of(pose)}}, 1);
+    EXPECT_EQ(next_x(out), 1.0);
+    EXPECT_FALSE(out.at("tried_runner_up").get<bool>());
+  }
   out = run_single_node(test::registry(), "geometry.next_hypothesis", params,
                         {{"confirmed", Value::of(false)}, {"pose", Value::of(pose)}}, 2);
-  EXPECT_EQ(next_x(out), 1.0);
-  EXPECT_TRUE(out.at("done").get<bool>());
+  EXPECT_TRUE(out.at("done").get<bool>());  // nothing to try after pass 2
 }
