@@ -24,9 +24,7 @@ template <class Remove>
 ClusterFilterResult filter_clusters(const PointCloud& cloud, const ClusterTolerance& tolerance, Remove remove, int threads = 1) {
   ClusterFilterResult result;
   std::vector<int> kept;
-  PointCloud squeezed;
-  const PointCloud& linked = tolerance.linked(cloud, squeezed);
-  for (const auto& cluster : euclidean_clusters(linked, tolerance.m, 1, tolerance.per_m, Clustering::grid, threads)) {
+  for (const auto& cluster : euclidean_clusters(cloud, tolerance.m, 1, tolerance.per_m, Clustering::grid, threads)) {
     const PointShape shape = point_shape(cloud.points, cluster);
     if (remove(cluster, shape)) {
       ++result.removed;

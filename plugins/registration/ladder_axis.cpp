@@ -216,9 +216,7 @@ class LadderAxis : public Node {
     std::vector<std::unique_ptr<PointCloud>> split_sources;  // outlive the uprights that point into them
     for (const PointCloud* source : {&cloud, planar}) {
       if (!source) continue;
-      PointCloud squeezed;
-      for (auto& c : euclidean_clusters(tolerance_.linked(*source, squeezed), tolerance_.m, min_points_, tolerance_.per_m,
-                                        Clustering::grid, threads))
+      for (auto& c : euclidean_clusters(*source, tolerance_.m, min_points_, tolerance_.per_m, Clustering::grid, threads))
         keep_upright(*source, std::move(c), uprights);
     }
 
