@@ -341,6 +341,34 @@ TEST(LadderAxis, ANoisyLadderOnItsWallIsSplitFromItByItsMeasuredNoise) {
   EXPECT_LT(pose(0, 3), 0.82);
 }
 
+// A ladder's band in one cluster with a curved surface 20 cm deep (a
+// drum's half): behind it, as a wall and brackets would be, the band is
+// split off and taken for a face; in front of it, toward the sensor, the
+// band is what a plane through a drum leaves, and is refused.
+TEST(LadderAxis, ASplitPieceWithItsClusterBulgingInFrontIsNoFace) {
+  const Model model = ladder_model();
+  const auto band_with_bulge = [](double side) {
+    PointCloud cloud;
+    add_ladder_front(cloud, 2.0, -0.3, 0.4);
+    for (double a = -1.2; a <= 1.2; a += 0.1)
+      for (double z = -0.3; z < 0.4; z += 0.04) cloud.points.emplace_back(2.0 + side * 0.2 * std::cos(a), 0.26 * std::sin(a), z);
+    return cloud;
+  };
+  Params params;
+  params.set("tolerance_m", 0.08);
+  params.set("min_face_height_m", 0.35);
+  params.set("max_face_fill", 0.6);
+  const auto found_with = [&](const PointCloud& attached) {
+    return run("registration.ladder_axis", params,
+               {{"candidates", Value::of(PointCloud{})}, {"attached", Value::of(attached)}, {"model", Value::of(model)},
+                {"floor_z", Value::of(-1.2)}})
+        .at("found")
+        .get<bool>();
+  };
+  EXPECT_TRUE(found_with(band_with_bulge(+1)));   // behind: a ladder on its wall
+  EXPECT_FALSE(found_with(band_with_bulge(-1)));  // in front: no ladder's face
+}
+
 // A panel as wide and as tall as the ladder's band, seen face on: flat,
 // upright, but solid. With max_face_fill a short face must be mostly open.
 TEST(LadderAxis, ASolidPanelIsNoShortFace) {
