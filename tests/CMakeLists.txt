@@ -36,6 +36,7 @@ add_executable(ladderflow_tests
   unit/test_feature_plugins.cpp
   unit/test_ladder_plugins.cpp
   unit/test_close_views.cpp
+  unit/test_attached_clusters.cpp
   unit/test_model_coverage.cpp
   unit/test_gravity_ties.cpp
   unit/test_floor_and_view_edges.cpp

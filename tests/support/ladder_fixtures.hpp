@@ -41,6 +41,19 @@ inline PointCloud visible_scan(const Model& model, const Eigen::Matrix4d& T, dou
 }
 
 // Upright at (x, y) on the floor at `floor_z`, turned `yaw_deg` about z.
+// A ladder's front (rails 0.5 m apart, a rung every 0.3 m) in the plane
+// x = `x`, facing the sensor at the origin, from z0 to z1, every 1 cm.
+inline std::size_t add_ladder_front(PointCloud& cloud, double x, double z0, double z1) {
+  const std::size_t before = cloud.size();
+  for (double z = z0; z < z1; z += 0.01)
+    for (double side : {-0.2375, 0.2375})
+      for (double dy = -0.0125; dy <= 0.0125; dy += 0.01) cloud.points.emplace_back(x, side + dy, z);
+  for (double z = -0.9; z < z1; z += 0.3)
+    if (z > z0)
+      for (double y = -0.225; y <= 0.225; y += 0.01) cloud.points.emplace_back(x, y, z);
+  return cloud.size() - before;
+}
+
 inline Eigen::Matrix4d facing_pose(double x, double y, double yaw_deg, double floor_z) {
   Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
   T.topLeftCorner<3, 3>() = Eigen::AngleAxisd(yaw_deg * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix();

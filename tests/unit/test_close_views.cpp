@@ -16,6 +16,7 @@ using namespace ladderflow;
 
 namespace {
 
+using test::add_ladder_front;
 using test::run;
 
 // The inside of a vertical cylinder wall, radius `r` around (cx, cy), from
@@ -27,19 +28,6 @@ void add_round_wall(PointCloud& cloud, double cx, double cy, double r, std::mt19
       const double rr = r + noise(rng);
       cloud.points.emplace_back(cx + rr * std::cos(a), cy + rr * std::sin(a), z);
     }
-}
-
-// A ladder's front (rails 0.5 m apart, a rung every 0.3 m) in the plane
-// x = `x`, facing the sensor at the origin, from z0 to z1, every 1 cm.
-std::size_t add_ladder_front(PointCloud& cloud, double x, double z0, double z1) {
-  const std::size_t before = cloud.size();
-  for (double z = z0; z < z1; z += 0.01)
-    for (double side : {-0.2375, 0.2375})
-      for (double dy = -0.0125; dy <= 0.0125; dy += 0.01) cloud.points.emplace_back(x, side + dy, z);
-  for (double z = -0.9; z < z1; z += 0.3)
-    if (z > z0)
-      for (double y = -0.225; y <= 0.225; y += 0.01) cloud.points.emplace_back(x, y, z);
-  return cloud.size() - before;
 }
 
 // Four flat walls of a 6 x 5 m box room, as tall as the round one.
@@ -283,90 +271,6 @@ TEST(ModelCoverage, APartialViewMustBeConfirmedMoreFully) {
   EXPECT_FALSE(unsure.at("found").get<bool>()) << unsure.at("reason").get<std::string>();
   EXPECT_NE(unsure.at("reason").get<std::string>().find("at 10 standard errors under it"), std::string::npos)
       << unsure.at("reason").get<std::string>();
-}
-
-// The same band bolted to a wall 0.2 m behind it: one cluster too thick
-// for a ladder, and wider than tall (its long axis lies across), handed
-// over as `attached`; split along its planes, its face is still found.
-TEST(LadderAxis, AShortViewOfALadderOnItsWallIsSplitFromIt) {
-  const Model model = ladder_model();
-  PointCloud attached;
-  add_ladder_front(attached, 0.7, -0.3, 0.3);
-  for (double y = -0.6; y <= 0.6; y += 0.01)
-    for (double z = -0.3; z < 0.3; z += 0.02) attached.points.emplace_back(0.92, y, z);  // the wall
-  for (double side : {-0.2375, 0.2375})
-    for (double x = 0.72; x < 0.92; x += 0.01)
-      for (double z : {-0.2, 0.1}) attached.points.emplace_back(x, side, z);  // brackets
-  Params params;
-  params.set("tolerance_m", 0.08);
-  params.set("min_face_height_m", 0.35);
-  const auto out = run("registration.ladder_axis", params,
-                       {{"candidates", Value::of(PointCloud{})}, {"attached", Value::of(attached)}, {"model", Value::of(model)},
-                        {"floor_z", Value::of(-1.2)}});
-  ASSERT_TRUE(out.at("found").get<bool>());
-  const Eigen::Matrix4d pose = out.at("pose").get<Pose>().matrix;
-  EXPECT_NEAR(pose(2, 3), -1.2, 1e-9);
-  EXPECT_NEAR(pose(1, 3), 0.0, 0.03);
-  EXPECT_GT(pose(0, 3), 0.7);
-  EXPECT_LT(pose(0, 3), 0.8);
-}
-
-// The same, from a noisy lidar: 2.4 cm of range noise (along x, the line
-// of sight) spreads the face over 3 cm of its plane. With the noise
-// measured (`noise_sigma`), the split takes the face whole.
-TEST(LadderAxis, ANoisyLadderOnItsWallIsSplitFromItByItsMeasuredNoise) {
-  const Model model = ladder_model();
-  PointCloud attached;
-  add_ladder_front(attached, 0.7, -0.3, 0.3);
-  for (double y = -0.6; y <= 0.6; y += 0.01)
-    for (double z = -0.3; z < 0.3; z += 0.02) attached.points.emplace_back(0.92, y, z);  // the wall
-  for (double side : {-0.2375, 0.2375})
-    for (double x = 0.72; x < 0.92; x += 0.01)
-      for (double z : {-0.2, 0.1}) attached.points.emplace_back(x, side, z);  // brackets
-  std::mt19937 rng(7);
-  std::normal_distribution<float> noise(0.0f, 0.024f);
-  for (auto& p : attached.points) p.x() += noise(rng);
-  Params params;
-  params.set("tolerance_m", 0.08);
-  params.set("min_face_height_m", 0.35);
-  std::map<std::string, Value> inputs{{"candidates", Value::of(PointCloud{})}, {"attached", Value::of(attached)},
-                                      {"model", Value::of(model)}, {"floor_z", Value::of(-1.2)}};
-  EXPECT_FALSE(run("registration.ladder_axis", params, inputs).at("found").get<bool>());  // split at 3 cm: in pieces
-  inputs["noise_sigma"] = Value::of(0.024);
-  const auto out = run("registration.ladder_axis", params, inputs);
-  ASSERT_TRUE(out.at("found").get<bool>());
-  const Eigen::Matrix4d pose = out.at("pose").get<Pose>().matrix;
-  EXPECT_NEAR(pose(1, 3), 0.0, 0.03);
-  EXPECT_GT(pose(0, 3), 0.68);
-  EXPECT_LT(pose(0, 3), 0.82);
-}
-
-// A ladder's band in one cluster with a curved surface 20 cm deep (a
-// drum's half): behind it, as a wall and brackets would be, the band is
-// split off and taken for a face; in front of it, toward the sensor, the
-// band is what a plane through a drum leaves, and is refused.
-TEST(LadderAxis, ASplitPieceWithItsClusterBulgingInFrontIsNoFace) {
-  const Model model = ladder_model();
-  const auto band_with_bulge = [](double side) {
-    PointCloud cloud;
-    add_ladder_front(cloud, 2.0, -0.3, 0.4);
-    for (double a = -1.2; a <= 1.2; a += 0.1)
-      for (double z = -0.3; z < 0.4; z += 0.04) cloud.points.emplace_back(2.0 + side * 0.2 * std::cos(a), 0.26 * std::sin(a), z);
-    return cloud;
-  };
-  Params params;
-  params.set("tolerance_m", 0.08);
-  params.set("min_face_height_m", 0.35);
-  params.set("max_face_fill", 0.6);
-  const auto found_with = [&](const PointCloud& attached) {
-    return run("registration.ladder_axis", params,
-               {{"candidates", Value::of(PointCloud{})}, {"attached", Value::of(attached)}, {"model", Value::of(model)},
-                {"floor_z", Value::of(-1.2)}})
-        .at("found")
-        .get<bool>();
-  };
-  EXPECT_TRUE(found_with(band_with_bulge(+1)));   // behind: a ladder on its wall
-  EXPECT_FALSE(found_with(band_with_bulge(-1)));  // in front: no ladder's face
 }
 
 // A panel as wide and as tall as the ladder's band, seen face on: flat,
