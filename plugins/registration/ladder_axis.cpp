@@ -118,37 +118,6 @@ class LadderAxis : public Node {
     return c;
   }
 
-  // A plane through a drum or a pipe cuts it in two parallel lines, rails
-  // to a ladder's eye; a ladder bolted to a wall has its brackets and the
-  // wall behind its face, none of its cluster in front of it. So a piece
-  // split off a cluster is no face when more than a quarter as many of the
-  // cluster's points bulge out of it toward the sensor (at the origin),
-  // within its outline and 0.3 m of it.
-  static bool bulges_in_front(const PointCloud& piece, const std::vector<int>& indices, const Eigen::Vector4f& plane,
-                              const Upright& cluster, float band) {
-    Eigen::Vector3f normal = plane.head<3>();
-    float offset = plane[3];
-    if (offset < 0) normal = -normal, offset = -offset;  // positive toward the sensor
-    Eigen::Vector3f across = normal.cross(Eigen::Vector3f::UnitZ());
-    if (across.norm() < 1e-3f) return false;
-    across.normalize();
-    const Eigen::Vector3f along = across.cross(normal);
-    Eigen::Vector2f low(std::numeric_limits<float>::max(), std::numeric_limits<float>::max()), high = -low;
-    for (int k : indices) {
-      const Eigen::Vector2f q(across.dot(piece.points[k]), along.dot(piece.points[k]));
-      low = low.cwiseMin(q), high = high.cwiseMax(q);
-    }
-    std::size_t in_front = 0;
-    for (int k : cluster.indices) {
-      const Eigen::Vector3f& p = cluster.cloud->points[k];
-      const float distance = normal.dot(p) + offset;
-      if (distance <= band || distance > 0.3f) continue;
-      const Eigen::Vector2f q(across.dot(p), along.dot(p));
-      if ((q.array() >= low.array()).all() && (q.array() <= high.array()).all()) ++in_front;
-    }
-    return in_front * 4 > indices.size();
-  }
-
   void configure(const Params& p) override {
     tolerance_ = ClusterTolerance::read(p);
     min_points_ = static_cast<int>(p.integer("min_points"));
