@@ -16,18 +16,28 @@ using test::add_ladder_front;
 using test::ladder_model;
 using test::run;
 
+namespace {
+
+// A ladder's band, 0.6 m of it at x = 0.7, on brackets to a wall at 0.92.
+PointCloud band_on_its_wall() {
+  PointCloud cloud;
+  add_ladder_front(cloud, 0.7, -0.3, 0.3);
+  for (double y = -0.6; y <= 0.6; y += 0.01)
+    for (double z = -0.3; z < 0.3; z += 0.02) cloud.points.emplace_back(0.92, y, z);  // the wall
+  for (double side : {-0.2375, 0.2375})
+    for (double x = 0.72; x < 0.92; x += 0.01)
+      for (double z : {-0.2, 0.1}) cloud.points.emplace_back(x, side, z);  // brackets
+  return cloud;
+}
+
+}  // namespace
+
 // A ladder's band (0.6 m of it, 0.7 m away) bolted to a wall 0.2 m behind it: one cluster too thick
 // for a ladder, and wider than tall (its long axis lies across), handed
 // over as `attached`; split along its planes, its face is still found.
 TEST(LadderAxis, AShortViewOfALadderOnItsWallIsSplitFromIt) {
   const Model model = ladder_model();
-  PointCloud attached;
-  add_ladder_front(attached, 0.7, -0.3, 0.3);
-  for (double y = -0.6; y <= 0.6; y += 0.01)
-    for (double z = -0.3; z < 0.3; z += 0.02) attached.points.emplace_back(0.92, y, z);  // the wall
-  for (double side : {-0.2375, 0.2375})
-    for (double x = 0.72; x < 0.92; x += 0.01)
-      for (double z : {-0.2, 0.1}) attached.points.emplace_back(x, side, z);  // brackets
+  PointCloud attached = band_on_its_wall();
   Params params;
   params.set("tolerance_m", 0.08);
   params.set("min_face_height_m", 0.35);
@@ -47,13 +57,7 @@ TEST(LadderAxis, AShortViewOfALadderOnItsWallIsSplitFromIt) {
 // measured (`noise_sigma`), the split takes the face whole.
 TEST(LadderAxis, ANoisyLadderOnItsWallIsSplitFromItByItsMeasuredNoise) {
   const Model model = ladder_model();
-  PointCloud attached;
-  add_ladder_front(attached, 0.7, -0.3, 0.3);
-  for (double y = -0.6; y <= 0.6; y += 0.01)
-    for (double z = -0.3; z < 0.3; z += 0.02) attached.points.emplace_back(0.92, y, z);  // the wall
-  for (double side : {-0.2375, 0.2375})
-    for (double x = 0.72; x < 0.92; x += 0.01)
-      for (double z : {-0.2, 0.1}) attached.points.emplace_back(x, side, z);  // brackets
+  PointCloud attached = band_on_its_wall();
   std::mt19937 rng(7);
   std::normal_distribution<float> noise(0.0f, 0.024f);
   for (auto& p : attached.points) p.x() += noise(rng);

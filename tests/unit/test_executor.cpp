@@ -170,35 +170,28 @@ outputs: {cloud: sink.cloud}
 }
 
 // `until`: the passes end after the first one whose condition is true; the
-// result holds the passes that ran, and the last is the answer.
+// result holds the passes that ran, and the last is the answer. Never true,
+// every pass runs.
 TEST(Executor, UntilEndsThePassesOnceItsConditionHolds) {
-  const auto run = run_yaml(R"(passes: 5
+  const auto run_until = [](double threshold) {
+    return run_yaml(R"(passes: 5
 until: acc.reached
 nodes:
   - id: acc
     type: testing.accumulate
-    params: {start: 10, step: 5, threshold: 20}
+    params: {start: 10, step: 5, threshold: "${threshold}"}
 edges:
   - {from: acc.out, to: acc.previous, feedback: true, initial: null}
 outputs:
   value: acc.out
-)");
-  ASSERT_EQ(run.result.passes.size(), 3u);  // 10, 15, 20: true after the third
-  EXPECT_DOUBLE_EQ(run.output("value", 3).get<double>(), 20.0);
-}
-
-TEST(Executor, UntilNeverTrueRunsEveryPass) {
-  const auto run = run_yaml(R"(passes: 4
-until: acc.reached
-nodes:
-  - id: acc
-    type: testing.accumulate
-    params: {start: 10, step: 5, threshold: 1000}
-edges:
-  - {from: acc.out, to: acc.previous, feedback: true, initial: null}
-outputs:
-  value: acc.out
-)");
-  ASSERT_EQ(run.result.passes.size(), 4u);
-  EXPECT_DOUBLE_EQ(run.output("value", 4).get<double>(), 25.0);
+params: {threshold: 0}
+)",
+                    {{"threshold", std::to_string(threshold)}});
+  };
+  const auto early = run_until(20);
+  ASSERT_EQ(early.result.passes.size(), 3u);  // 10, 15, 20: true after the third
+  EXPECT_DOUBLE_EQ(early.output("value", 3).get<double>(), 20.0);
+  const auto never = run_until(1000);
+  ASSERT_EQ(never.result.passes.size(), 5u);
+  EXPECT_DOUBLE_EQ(never.output("value").get<double>(), 30.0);
 }
