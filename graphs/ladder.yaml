@@ -30,6 +30,7 @@ params:
   min_coverage: {default: 0.5, doc: share of the visible model the scan must confirm}
   refine_distances_m: {default: [0.08, 0.04, 0.02], doc: "the fine ICP's correspondence distance at each stage, largest first"}
   gravity: {default: auto, doc: "gravity in the sensor frame, [x, y, z] (an IMU, a TF tree; only the direction counts), or auto: estimated from the scan"}
+  sensor_height: {default: auto, doc: "the sensor's height above the floor the ladder stands on, in metres (a TF tree), or auto: the floor only where the scan shows it"}
 
 nodes:
   - id: scan
@@ -41,7 +42,7 @@ nodes:
 
   - id: level                    # the level frame: sensor at the origin, z against gravity
     type: geometry.gravity_frame
-    params: {gravity: "${gravity}", clutter_tie_break: true, seed: "${seed}"}
+    params: {gravity: "${gravity}", sensor_height: "${sensor_height}", clutter_tie_break: true, seed: "${seed}"}
 
   # --- pass 1: rough ---
   - id: search_volume            # all around the sensor (a 360 deg lidar sees behind it): 8 m each way, 3 m below to 4 m above

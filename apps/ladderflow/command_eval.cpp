@@ -29,13 +29,15 @@ namespace {
 
 const char* kHelp =
     "usage: ladderflow eval GRAPH.yaml [GRAPH.yaml]... --scenes DIR [--param NAME=VALUE]... [--repeat N]\n"
-    "                      [--gravity truth] [--track] [--output FILE.json] [--runs FILE.jsonl] [--resume]\n"
+    "                      [--gravity truth] [--sensor-height truth] [--track] [--output FILE.json]\n"
+    "                      [--runs FILE.jsonl] [--resume]\n"
     "                      [--shard I/N] [--report DIR] [--paper-table] [--threads N] [--quiet]\n"
     "       ladderflow eval --merge A.json B.json... --output ALL.json [--report DIR]\n"
     "Runs the graph on every DIR/*.truth.json scan (parameter `scene` set to its scan,\n"
     "`seed` to the base seed + repeat, `model` to the scan's own ladder model when its\n"
     "truth names one; with --gravity truth, `gravity` to the truth's gravity direction\n"
-    "in the sensor frame, as [x, y, z]), scores each estimate modulo the model's\n"
+    "in the sensor frame, as [x, y, z]; with --sensor-height truth, `sensor_height` to the\n"
+    "sensor's true height above the floor, in metres), scores each estimate modulo the model's\n"
     "symmetries, and prints a line per run and a summary. --paper-table prints the\n"
     "layout of the paper's Tables 1 to 3 (means over the repeats, per scene). With several\n"
     "graphs, each scan is run through each graph in turn, and a comparison (time ratios\n"
@@ -208,7 +210,7 @@ int merge_summaries(const CommandLine& line, const Args& args) {
 
 int command_eval(const Args& args) {
   const auto line = parse_command_line(
-      args, {"scenes", "param", "repeat", "output", "threads", "gravity", "plugin-path", "runs", "shard", "report"},
+      args, {"scenes", "param", "repeat", "output", "threads", "gravity", "sensor-height", "plugin-path", "runs", "shard", "report"},
       {"help", "paper-table", "quiet", "resume", "merge", "track"});
   if (line.flag("help")) {
     std::cout << kHelp;
@@ -239,6 +241,11 @@ int command_eval(const Args& args) {
     throw UsageError("--gravity takes 'truth' (each scan's true gravity direction), not '" + gravity + "'");
   if (!gravity.empty() && params.count("gravity"))
     throw UsageError("give either --gravity truth or --param gravity=..., not both");
+  const std::string sensor_height = line.option("sensor-height");
+  if (!sensor_height.empty() && sensor_height != "truth")
+    throw UsageError("--sensor-height takes 'truth' (each scan's true sensor height above the floor), not '" + sensor_height + "'");
+  if (!sensor_height.empty() && params.count("sensor_height"))
+    throw UsageError("give either --sensor-height truth or --param sensor_height=..., not both");
   int base_seed = 1;
   if (params.count("seed")) base_seed = std::atoi(params["seed"].c_str());
 
@@ -297,7 +304,7 @@ int command_eval(const Args& args) {
         if (!scene->error.empty()) {
           record = failed_run(*scene, g, graph_paths[g], r, scene->error);
         } else {
-          const ParamMap overrides = run_params(*scene, params, base_seed, r, !gravity.empty());
+          const ParamMap overrides = run_params(*scene, params, base_seed, r, {!gravity.empty(), !sensor_height.empty()});
           try {
             const ScanOutcome outcome = tracking ? sessions[g]->track(overrides) : sessions[g]->run(overrides);
             record = score_run(*scene, outcome, g, graph_paths[g], r);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -63,6 +64,7 @@ EvalScene read_scene(const fs::path& truth_path) {
                          ? truth["tilt_deg"].get<double>()
                          : std::acos(std::clamp(-scene.gravity_sensor.z(), -1.0, 1.0)) * 180.0 / M_PI;
     scene.sensor_type = truth.value("sensor", nlohmann::json::object()).value("type", scene.sensor_type);
+    if (truth.contains("T_floor_sensor")) scene.sensor_height_m = matrix_from_json(truth["T_floor_sensor"])(2, 3);
     if (scene.has_ladder) {
       const auto& ladder = truth["ladders"][0];
       matrix_from_json(ladder.at("T_sensor_model"));
@@ -140,14 +142,19 @@ std::string vector_text(const Eigen::Vector3d& v) {
   return text;
 }
 
-ParamMap run_params(const EvalScene& scene, const ParamMap& base, int base_seed, int repeat, bool gravity_from_truth) {
+ParamMap run_params(const EvalScene& scene, const ParamMap& base, int base_seed, int repeat, FromTruth from_truth) {
   ParamMap params = base;
   params["scene"] = scene.scan;
   params["seed"] = std::to_string(base_seed + repeat);
   // The scan's own ladder, when it is not the default model: a tall fixed
   // ladder must be matched against itself.
   if (!scene.model_file.empty()) params["model"] = scene.model_file;
-  if (gravity_from_truth) params["gravity"] = vector_text(scene.gravity_sensor);
+  if (from_truth.gravity) params["gravity"] = vector_text(scene.gravity_sensor);
+  if (from_truth.sensor_height && std::isfinite(scene.sensor_height_m)) {
+    char height[32];
+    std::snprintf(height, sizeof(height), "%.9g", scene.sensor_height_m);
+    params["sensor_height"] = height;
+  }
   return params;
 }
 

@@ -4,6 +4,8 @@
 // back (docs/evaluation.md, "Run records").
 #pragma once
 
+#include <cmath>
+
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -22,6 +24,7 @@ struct EvalScene {
   nlohmann::json truth;
   bool has_ladder = false;
   Eigen::Vector3d gravity_sensor = Eigen::Vector3d(0, 0, -1);
+  double sensor_height_m = std::nan("");  // above the floor (the truth's T_floor_sensor); NaN when not given
   double tilt_deg = 0;
   std::string sensor_type = "line_scanner";
   std::string mounting = "none";  // of the first ladder: free, fixed; none without a ladder
@@ -35,8 +38,12 @@ struct EvalScene {
 std::vector<EvalScene> list_scenes(const std::string& dir, bool sequences);
 
 // The graph parameters of one run: `scene`, `seed` (base + repeat), the
-// scan's own `model`, and with `gravity_from_truth` its true gravity.
-ParamMap run_params(const EvalScene& scene, const ParamMap& base, int base_seed, int repeat, bool gravity_from_truth);
+// scan's own `model`, with `from_truth.gravity` its true gravity and with
+// `from_truth.sensor_height` its sensor's true height above the floor.
+struct FromTruth {
+  bool gravity = false, sensor_height = false;
+};
+ParamMap run_params(const EvalScene& scene, const ParamMap& base, int base_seed, int repeat, FromTruth from_truth);
 
 // The record of a run that gave a result, scored against the truth.
 nlohmann::json score_run(const EvalScene& scene, const ScanOutcome& outcome, std::size_t graph_index,

@@ -13,8 +13,11 @@
 // `floor_z_m` is the floor's height when gravity came from the floor (a
 // tracked scan needs nothing else of the planes), and NaN when returns lie
 // under that plane: the tops of drums and boxes in a tower whose floor is
-// out of view give up, but a ladder does not stand on them. `lowest_z_m`
-// is as low as the scan's returns reach: the floor is no higher.
+// out of view give up, but a ladder does not stand on them. With
+// `sensor_height` given (a robot's TF tree has the sensor's height above
+// the floor it stands on), the floor is that far under the sensor when the
+// scan shows none. `lowest_z_m` is as low as the scan's returns reach: the
+// floor is no higher.
 //
 //   - id: level
 //     type: geometry.gravity_frame
@@ -23,6 +26,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -64,8 +68,11 @@ class GravityFrame : public Node {
              "the height of the scan's lowest returns in the level frame (the tenth lowest: one stray return does not "
              "count), NaN for fewer points: the floor, seen or not, is no higher");
     c.output("floor_z_m", PortType::Scalar,
-             "the floor's height in the level frame when gravity came from it (auto, or given and snapped); NaN otherwise");
+             "the floor's height in the level frame when gravity came from it (auto, or given and snapped), else minus "
+             "the given sensor height; NaN otherwise");
     c.string("gravity", std::string("auto"), "gravity in the sensor frame, [x, y, z] (only its direction counts), or auto");
+    c.string("sensor_height", std::string("auto"),
+             "the sensor's height above the floor in metres, or auto: the floor's height when the scan shows no floor");
     c.real("max_tilt_deg", 50, "auto: the floor is looked for within this angle of the sensor's z").range(0, 90).with_unit("deg");
     c.real("floor_snap_deg", 5, "a given gravity is replaced by the floor's normal when one lies this close (0: never)")
         .range(0, 45).with_unit("deg");
@@ -81,6 +88,16 @@ class GravityFrame : public Node {
     given_ = text != "auto";
     if (given_ && !parse_gravity(text, gravity_))
       throw std::invalid_argument("gravity must be auto or a direction [x, y, z] (not all zero), not '" + text + "'");
+    const std::string height = p.string("sensor_height");
+    sensor_height_ = std::nan("");
+    if (height != "auto") {
+      char* end = nullptr;
+      const double value = std::strtod(height.c_str(), &end);
+      if (height.empty() || *end != '\0' || !std::isfinite(value) || value <= 0 || value > 100)
+        throw std::invalid_argument("sensor_height must be auto or a height above the floor in metres (0 to 100), not '" +
+                                    height + "'");
+      sensor_height_ = value;
+    }
     options_.max_tilt_rad = p.real("max_tilt_deg") * M_PI / 180;
     snap_ = p.real("floor_snap_deg") * M_PI / 180;
     options_.seed = static_cast<std::uint64_t>(p.integer("seed"));
@@ -140,6 +157,13 @@ class GravityFrame : public Node {
       json << ", \"floor_area_m2\": " << estimate.floor_area_m2 << ", \"returns_under_plane\": " << estimate.under_floor;
     if (estimate.source == "floor" && !std::isfinite(estimate.floor_height_m))
       context.note(std::to_string(estimate.under_floor) + " returns lie under the level plane: it is not the floor (floor height unknown)");
+    // The floor seen wins over the one given: it is where this ladder stands.
+    double floor_z = estimate.source == "floor" ? -estimate.floor_height_m : std::nan("");  // NaN stays NaN
+    if (!std::isfinite(floor_z) && std::isfinite(sensor_height_)) {
+      floor_z = -sensor_height_;
+      json << ", \"floor_from\": \"sensor_height\"";
+      context.note("no floor seen: the floor is the given sensor height under the sensor");
+    }
     json << "}";
     context.output("lowest_z_m", lowest_z(out.points));
     context.output("out", std::move(out));
@@ -147,7 +171,7 @@ class GravityFrame : public Node {
     context.output("sensor_from_level", sensor);
     context.output("json", json.str());
     // The floor fitted to every point within 3 cm, level by construction: up is its normal.
-    context.output("floor_z_m", estimate.source == "floor" ? -estimate.floor_height_m : std::nan(""));  // NaN stays NaN
+    context.output("floor_z_m", floor_z);
   }
 
  private:
@@ -169,6 +193,7 @@ class GravityFrame : public Node {
   Eigen::Vector3d gravity_ = -Eigen::Vector3d::UnitZ();
   GravityOptions options_;
   double snap_ = 5 * M_PI / 180;
+  double sensor_height_ = std::nan("");
 };
 
 }  // namespace

@@ -3,8 +3,9 @@
 // mounted upside down with gravity given, a ladder half behind a drum, and
 // tall fixed ladders seen close up, inside a round tower and on a flat wall
 // (cut short by the field of view; box tops taken for no floor), and a free
-// ladder seen by a sparse 64-ring lidar, and one found only by the rough
-// search's runner-up. Poses are checked
+// ladder seen by a sparse 64-ring lidar, one found only by the rough
+// search's runner-up, and one whose floor only the sensor's given height
+// shows. Poses are checked
 // against the simulator's truth; a wrong pose must never be reported found.
 #include <gtest/gtest.h>
 
@@ -288,4 +289,31 @@ TEST(LadderAttitude, ADrumIsNoLadderToANoisyTiltedLidar) {
       "ladders: []\n",
       "drum");
   EXPECT_FALSE(o.found) << o.reason;
+}
+
+// A fixed ladder on a tower's wall 0.8 m away, from a 32-ring lidar 1.4 m
+// up, its field of view ending 0.8 m above the floor: nothing in the scan
+// says which rung is which. With gravity given the pose is one pitch too
+// high, and the result says its origin along the rails is ambiguous; with
+// the sensor's height given too (a TF tree has it), the floor decides.
+TEST(LadderAttitude, AGivenSensorHeightPutsAFixedLadderOnTheFloorOutOfView) {
+  const std::string scene =
+      "name: height\nseed: 815674\n"
+      "sensor: {type: spinning_lidar, height_m: 1.403, roll_deg: -16.062, pitch_deg: -7.714, yaw_deg: 86.207, "
+      "noise_sigma_m: 0.005, rings: 32, vertical_fov_deg: 45, columns: 1024}\n"
+      "room: {shape: round, center_m: [1.784, 0.293], radius_m: 2.714, height_m: 5.174}\n"
+      "objects:\n"
+      "  - {type: box, center_m: [2.44, 1.713, 0.301], size_m: [0.727, 0.374, 0.602], yaw_deg: 80.249}\n"
+      "  - {type: box, center_m: [1.873, -1.502, 0.484], size_m: [0.578, 0.601, 0.968], yaw_deg: 132.145}\n"
+      "  - {type: pipe, from_m: [0.504, -0.256, 0.671], to_m: [1.045, 1.581, 0.671], radius_m: 0.089}\n"
+      "ladders:\n  - {position_m: [-0.722, 0.314], mounting: fixed, wall: round, standoff_m: 0.171, model: {height_m: 3.303}}\n";
+  const std::string gravity = "[-0.134228324, 0.274173568, -0.952266565]";  // the scene's, in the sensor frame
+  const Outcome unsure = run_on_scene(scene, "height_unknown", {{"gravity", gravity}});
+  if (unsure.found && unsure.error.position_m >= 0.05) {
+    EXPECT_EQ(unsure.origin["along_rails"], "ambiguous") << unsure.origin.dump();
+  }
+  const Outcome sure = run_on_scene(scene, "height_given", {{"gravity", gravity}, {"sensor_height", "1.403"}});
+  expect_right_pose(sure, "sensor height given");
+  EXPECT_EQ(sure.origin["origin_from"], "floor") << sure.origin.dump();
+  EXPECT_EQ(sure.gravity["floor_from"], "sensor_height") << sure.gravity.dump();
 }

@@ -2,6 +2,7 @@
 // ladder, and what eval passes to the graphs from the truth.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -101,4 +102,35 @@ TEST(SimulatedEval, GravityTruthSetsTheGraphsGravityOnlyWhenAsked) {
   r = test::run_cli("eval " + dir + "/plain.yaml --scenes " + dir + " --gravity imu");
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("--gravity takes 'truth'"), std::string::npos) << r.output;
+}
+
+// --sensor-height truth: the truth's sensor height above the floor, as the
+// graph parameter `sensor_height`, which ladder.yaml declares.
+TEST(SimulatedEval, SensorHeightTruthSetsTheGraphsSensorHeight) {
+  const auto dir = test::temporary_dir("sim_eval_height");
+  simulate_fixed_ladder_scene(dir);
+  std::ofstream(dir + "/height.yaml") << "graph: probe\nparams:\n  scene: {default: none}\n  model: {default: none}\n"
+                                         "  seed: {default: 1}\n  sensor_height: {default: auto}\n"
+                                         "nodes:\n  - id: fail\n    type: testing.fail\n"
+                                         "    params: {message: \"sensor_height ${sensor_height}\"}\n";
+  std::ifstream truth_file(dir + "/wall.truth.json");
+  const double height = nlohmann::json::parse(truth_file)["T_floor_sensor"][2][3].get<double>();
+  char expected[64];
+  std::snprintf(expected, sizeof(expected), "sensor_height %.9g", height);
+  auto r = test::run_cli("eval " + dir + "/height.yaml --scenes " + dir + " --sensor-height truth");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find(expected), std::string::npos) << expected << "\n" << r.output;
+  r = test::run_cli("eval " + dir + "/height.yaml --scenes " + dir);
+  EXPECT_NE(r.output.find("sensor_height auto"), std::string::npos) << r.output;
+  const std::string graph = test::source_dir() + "/graphs/ladder.yaml";
+  r = test::run_cli("eval '" + graph + "' --scenes " + dir + " --sensor-height 1.5");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--sensor-height takes 'truth'"), std::string::npos) << r.output;
+  r = test::run_cli("eval '" + graph + "' --scenes " + dir + " --sensor-height truth --param sensor_height=1.5");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("not both"), std::string::npos) << r.output;
+  std::ofstream(dir + "/plain.yaml") << probe_graph(false, false);  // no sensor_height parameter: a usage error when asked
+  r = test::run_cli("eval " + dir + "/plain.yaml --scenes " + dir + " --sensor-height truth");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("sensor_height"), std::string::npos) << r.output;
 }

@@ -73,6 +73,34 @@ TEST(GravityFrame, ALevelPlaneWithReturnsUnderItIsNotTheFloor) {
   EXPECT_NEAR(with_floor.at("floor_z_m").get<double>(), -1.15, 0.02) << with_floor.at("json").get<std::string>();
 }
 
+// A given sensor height (a TF tree) puts the floor under a tower's box tops
+// when the scan shows no floor; a floor in view is still the one taken.
+// Nonsense is an error naming the parameter.
+TEST(GravityFrame, AGivenSensorHeightIsTheFloorWhenNoneIsSeen) {
+  PointCloud tower;
+  add_tower_band(tower);
+  add_level_square(tower, 0.8, 0.4, 1.2, -0.45);  // box tops 0.7 m above the unseen floor
+  Params params;
+  params.set("sensor_height", std::string("1.2"));
+  const auto out = run("geometry.gravity_frame", params, {{"in", Value::of(tower)}});
+  EXPECT_DOUBLE_EQ(out.at("floor_z_m").get<double>(), -1.2);
+  EXPECT_EQ(nlohmann::json::parse(out.at("json").get<std::string>())["floor_from"], "sensor_height");
+  add_level_square(tower, 0.0, 0.0, 3.0, -1.15);
+  const auto seen = run("geometry.gravity_frame", params, {{"in", Value::of(tower)}});
+  EXPECT_NEAR(seen.at("floor_z_m").get<double>(), -1.15, 0.02);
+  EXPECT_FALSE(nlohmann::json::parse(seen.at("json").get<std::string>()).contains("floor_from"));
+  for (const char* bad : {"-1", "0", "tall", "1.2m", ""}) {
+    params.set("sensor_height", std::string(bad));
+    try {
+      run("geometry.gravity_frame", params, {{"in", Value::of(tower)}});
+      ADD_FAILURE() << "'" << bad << "' was taken";
+    } catch (const std::exception& e) {
+      EXPECT_NE(std::string(e.what()).find("sensor_height must be auto or a height above the floor"), std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 // The floor is no higher than the scan's lowest returns: the tenth lowest,
 // so that a stray return or two under the floor does not count.
 TEST(GravityFrame, SaysHowLowTheScansReturnsReach) {
