@@ -34,6 +34,13 @@ std::string simulate_fixed_ladder_scene(const std::string& dir) {
   return test::run_cli("simulate " + dir + "/wall.yaml --out " + dir).output;
 }
 
+// `ladderflow ARGS` is a usage error (exit status 2) whose message holds `text`.
+void expect_usage_error(const std::string& args, const std::string& text) {
+  const auto r = test::run_cli(args);
+  EXPECT_EQ(r.status, 2) << args << "\n" << r.output;
+  EXPECT_NE(r.output.find(text), std::string::npos) << args << "\n" << r.output;
+}
+
 }  // namespace
 
 // A tall fixed ladder close by: the truth says the scan shows only its
@@ -96,12 +103,8 @@ TEST(SimulatedEval, GravityTruthSetsTheGraphsGravityOnlyWhenAsked) {
   EXPECT_NE(r.output.find("gravity auto"), std::string::npos) << r.output;
   // A graph without a gravity parameter: not passed unless asked, and a usage error when asked.
   EXPECT_EQ(test::run_cli("eval " + dir + "/plain.yaml --scenes " + dir + " --quiet").status, 0);
-  r = test::run_cli("eval " + dir + "/plain.yaml --scenes " + dir + " --gravity truth");
-  EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find("gravity"), std::string::npos) << r.output;
-  r = test::run_cli("eval " + dir + "/plain.yaml --scenes " + dir + " --gravity imu");
-  EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find("--gravity takes 'truth'"), std::string::npos) << r.output;
+  expect_usage_error("eval " + dir + "/plain.yaml --scenes " + dir + " --gravity truth", "gravity");
+  expect_usage_error("eval " + dir + "/plain.yaml --scenes " + dir + " --gravity imu", "--gravity takes 'truth'");
 }
 
 // --sensor-height truth: the truth's sensor height above the floor, as the
@@ -123,14 +126,8 @@ TEST(SimulatedEval, SensorHeightTruthSetsTheGraphsSensorHeight) {
   r = test::run_cli("eval " + dir + "/height.yaml --scenes " + dir);
   EXPECT_NE(r.output.find("sensor_height auto"), std::string::npos) << r.output;
   const std::string graph = test::source_dir() + "/graphs/ladder.yaml";
-  r = test::run_cli("eval '" + graph + "' --scenes " + dir + " --sensor-height 1.5");
-  EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find("--sensor-height takes 'truth'"), std::string::npos) << r.output;
-  r = test::run_cli("eval '" + graph + "' --scenes " + dir + " --sensor-height truth --param sensor_height=1.5");
-  EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find("not both"), std::string::npos) << r.output;
+  expect_usage_error("eval '" + graph + "' --scenes " + dir + " --sensor-height 1.5", "--sensor-height takes 'truth'");
+  expect_usage_error("eval '" + graph + "' --scenes " + dir + " --sensor-height truth --param sensor_height=1.5", "not both");
   std::ofstream(dir + "/plain.yaml") << probe_graph(false, false);  // no sensor_height parameter: a usage error when asked
-  r = test::run_cli("eval " + dir + "/plain.yaml --scenes " + dir + " --sensor-height truth");
-  EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find("sensor_height"), std::string::npos) << r.output;
+  expect_usage_error("eval " + dir + "/plain.yaml --scenes " + dir + " --sensor-height truth", "sensor_height");
 }
