@@ -208,10 +208,16 @@ class LadderAxis : public Node {
       for (const auto& u : attached) to_split.push_back(&u);
     }
     std::vector<Upright> split;
+    const std::size_t first_attached = uprights.size();
     for (std::size_t i = 0; i < to_split.size(); ++i) {
       const Upright& u = *to_split[i];
       const bool too_wide = u.width() > (1 + width_tolerance_) * size.width;
-      if (!(too_wide || robust_thickness(u.cloud->points, u.indices, u.shape) > max_face_thickness)) continue;
+      if (!(too_wide || robust_thickness(u.cloud->points, u.indices, u.shape) > max_face_thickness)) {
+        // An attached cluster thin enough for a face as it is: a noisy
+        // ladder the large-cluster filter found too thick.
+        if (i >= first_attached) keep_upright(*u.cloud, u.indices, split);
+        continue;
+      }
       if (u.indices.size() < static_cast<std::size_t>(2 * min_points_)) continue;
       std::vector<Eigen::Vector3f> points;
       for (int k : u.indices) points.push_back(u.cloud->points[k]);

@@ -103,3 +103,27 @@ TEST(LadderAxis, ASplitPieceWithItsClusterBulgingInFrontIsNoFace) {
   EXPECT_TRUE(found_with(band_with_bulge(+1)));   // behind: a ladder on its wall
   EXPECT_FALSE(found_with(band_with_bulge(-1)));  // in front: no ladder's face
 }
+
+// A noisy ladder's band alone in `attached`: the large-cluster filter took
+// it for too thick (2.4 cm of range noise spreads it over 8 cm), but it is
+// no thicker than a face may be, so there is nothing to split off: it is
+// read as a face as it is.
+TEST(LadderAxis, ANoisyBandTheLargeClusterFilterTookIsStillAFace) {
+  const Model model = ladder_model();
+  PointCloud band;
+  add_ladder_front(band, 0.7, -0.3, 0.3);
+  std::mt19937 rng(11);
+  std::normal_distribution<float> noise(0.0f, 0.024f);
+  for (auto& p : band.points) p.x() += noise(rng);
+  Params params;
+  params.set("tolerance_m", 0.08);
+  params.set("min_face_height_m", 0.35);
+  const auto out = run("registration.ladder_axis", params,
+                       {{"candidates", Value::of(PointCloud{})}, {"attached", Value::of(band)}, {"model", Value::of(model)},
+                        {"floor_z", Value::of(-1.2)}, {"noise_sigma", Value::of(0.024)}});
+  ASSERT_TRUE(out.at("found").get<bool>());
+  const Eigen::Matrix4d pose = out.at("pose").get<Pose>().matrix;
+  EXPECT_NEAR(pose(1, 3), 0.0, 0.03);
+  EXPECT_GT(pose(0, 3), 0.68);
+  EXPECT_LT(pose(0, 3), 0.82);
+}
