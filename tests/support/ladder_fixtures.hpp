@@ -2,6 +2,8 @@
 // bundled ladder model, posed, and what a sensor at the origin sees of it.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <Eigen/Geometry>
 #include <cmath>
 #include <map>
@@ -59,6 +61,17 @@ inline Eigen::Matrix4d facing_pose(double x, double y, double yaw_deg, double fl
   T.topLeftCorner<3, 3>() = Eigen::AngleAxisd(yaw_deg * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   T.topRightCorner<3, 1>() = Eigen::Vector3d(x, y, floor_z);
   return T;
+}
+
+// registration.ladder_axis found a face standing on the floor at
+// `floor_z`, centred across (y 0), its origin at x in (x_low, x_high).
+inline void expect_face_between(const std::map<std::string, Value>& out, double x_low, double x_high, double floor_z = -1.2) {
+  ASSERT_TRUE(out.at("found").get<bool>());
+  const Eigen::Matrix4d pose = out.at("pose").get<Pose>().matrix;
+  EXPECT_NEAR(pose(2, 3), floor_z, 1e-9);
+  EXPECT_NEAR(pose(1, 3), 0.0, 0.03);
+  EXPECT_GT(pose(0, 3), x_low);
+  EXPECT_LT(pose(0, 3), x_high);
 }
 
 // verification.model_coverage, default parameters, on `scan` as both the

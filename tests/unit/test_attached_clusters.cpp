@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <random>
 
 #include "../support/ladder_fixtures.hpp"
@@ -13,6 +14,7 @@
 
 using namespace ladderflow;
 using test::add_ladder_front;
+using test::expect_face_between;
 using test::ladder_model;
 using test::run;
 
@@ -30,50 +32,42 @@ PointCloud band_on_its_wall() {
   return cloud;
 }
 
+// Range noise of `sigma` along x, the line of sight.
+void add_range_noise(PointCloud& cloud, float sigma, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<float> noise(0.0f, sigma);
+  for (auto& p : cloud.points) p.x() += noise(rng);
+}
+
+// ladder_axis on `attached` alone (no candidates), a short face allowed,
+// the floor at -1.2 m.
+std::map<std::string, Value> hypotheses_from_attached(const PointCloud& attached, Params params = {},
+                                                     std::optional<double> noise_sigma = std::nullopt) {
+  params.set("tolerance_m", 0.08);
+  params.set("min_face_height_m", 0.35);
+  std::map<std::string, Value> inputs{{"candidates", Value::of(PointCloud{})}, {"attached", Value::of(attached)},
+                                      {"model", Value::of(ladder_model())}, {"floor_z", Value::of(-1.2)}};
+  if (noise_sigma) inputs["noise_sigma"] = Value::of(*noise_sigma);
+  return run("registration.ladder_axis", params, inputs);
+}
+
 }  // namespace
 
 // A ladder's band (0.6 m of it, 0.7 m away) bolted to a wall 0.2 m behind it: one cluster too thick
 // for a ladder, and wider than tall (its long axis lies across), handed
 // over as `attached`; split along its planes, its face is still found.
 TEST(LadderAxis, AShortViewOfALadderOnItsWallIsSplitFromIt) {
-  const Model model = ladder_model();
-  PointCloud attached = band_on_its_wall();
-  Params params;
-  params.set("tolerance_m", 0.08);
-  params.set("min_face_height_m", 0.35);
-  const auto out = run("registration.ladder_axis", params,
-                       {{"candidates", Value::of(PointCloud{})}, {"attached", Value::of(attached)}, {"model", Value::of(model)},
-                        {"floor_z", Value::of(-1.2)}});
-  ASSERT_TRUE(out.at("found").get<bool>());
-  const Eigen::Matrix4d pose = out.at("pose").get<Pose>().matrix;
-  EXPECT_NEAR(pose(2, 3), -1.2, 1e-9);
-  EXPECT_NEAR(pose(1, 3), 0.0, 0.03);
-  EXPECT_GT(pose(0, 3), 0.7);
-  EXPECT_LT(pose(0, 3), 0.8);
+  expect_face_between(hypotheses_from_attached(band_on_its_wall()), 0.7, 0.8);
 }
 
 // As above, from a noisy lidar: 2.4 cm of range noise (along x, the line
 // of sight) spreads the face over 3 cm of its plane. With the noise
 // measured (`noise_sigma`), the split takes the face whole.
 TEST(LadderAxis, ANoisyLadderOnItsWallIsSplitFromItByItsMeasuredNoise) {
-  const Model model = ladder_model();
   PointCloud attached = band_on_its_wall();
-  std::mt19937 rng(7);
-  std::normal_distribution<float> noise(0.0f, 0.024f);
-  for (auto& p : attached.points) p.x() += noise(rng);
-  Params params;
-  params.set("tolerance_m", 0.08);
-  params.set("min_face_height_m", 0.35);
-  std::map<std::string, Value> inputs{{"candidates", Value::of(PointCloud{})}, {"attached", Value::of(attached)},
-                                      {"model", Value::of(model)}, {"floor_z", Value::of(-1.2)}};
-  EXPECT_FALSE(run("registration.ladder_axis", params, inputs).at("found").get<bool>());  // split at 3 cm: in pieces
-  inputs["noise_sigma"] = Value::of(0.024);
-  const auto out = run("registration.ladder_axis", params, inputs);
-  ASSERT_TRUE(out.at("found").get<bool>());
-  const Eigen::Matrix4d pose = out.at("pose").get<Pose>().matrix;
-  EXPECT_NEAR(pose(1, 3), 0.0, 0.03);
-  EXPECT_GT(pose(0, 3), 0.68);
-  EXPECT_LT(pose(0, 3), 0.82);
+  add_range_noise(attached, 0.024f, 7);
+  EXPECT_FALSE(hypotheses_from_attached(attached).at("found").get<bool>());  // split at 3 cm: in pieces
+  expect_face_between(hypotheses_from_attached(attached, {}, 0.024), 0.68, 0.82);
 }
 
 // A ladder's band in one cluster with a curved surface 20 cm deep (a
@@ -81,7 +75,6 @@ TEST(LadderAxis, ANoisyLadderOnItsWallIsSplitFromItByItsMeasuredNoise) {
 // split off and taken for a face; in front of it, toward the sensor, the
 // band is what a plane through a drum leaves, and is refused.
 TEST(LadderAxis, ASplitPieceWithItsClusterBulgingInFrontIsNoFace) {
-  const Model model = ladder_model();
   const auto band_with_bulge = [](double side) {
     PointCloud cloud;
     add_ladder_front(cloud, 2.0, -0.3, 0.4);
@@ -90,15 +83,9 @@ TEST(LadderAxis, ASplitPieceWithItsClusterBulgingInFrontIsNoFace) {
     return cloud;
   };
   Params params;
-  params.set("tolerance_m", 0.08);
-  params.set("min_face_height_m", 0.35);
   params.set("max_face_fill", 0.6);
   const auto found_with = [&](const PointCloud& attached) {
-    return run("registration.ladder_axis", params,
-               {{"candidates", Value::of(PointCloud{})}, {"attached", Value::of(attached)}, {"model", Value::of(model)},
-                {"floor_z", Value::of(-1.2)}})
-        .at("found")
-        .get<bool>();
+    return hypotheses_from_attached(attached, params).at("found").get<bool>();
   };
   EXPECT_TRUE(found_with(band_with_bulge(+1)));   // behind: a ladder on its wall
   EXPECT_FALSE(found_with(band_with_bulge(-1)));  // in front: no ladder's face
@@ -109,21 +96,8 @@ TEST(LadderAxis, ASplitPieceWithItsClusterBulgingInFrontIsNoFace) {
 // no thicker than a face may be, so there is nothing to split off: it is
 // read as a face as it is.
 TEST(LadderAxis, ANoisyBandTheLargeClusterFilterTookIsStillAFace) {
-  const Model model = ladder_model();
   PointCloud band;
   add_ladder_front(band, 0.7, -0.3, 0.3);
-  std::mt19937 rng(11);
-  std::normal_distribution<float> noise(0.0f, 0.024f);
-  for (auto& p : band.points) p.x() += noise(rng);
-  Params params;
-  params.set("tolerance_m", 0.08);
-  params.set("min_face_height_m", 0.35);
-  const auto out = run("registration.ladder_axis", params,
-                       {{"candidates", Value::of(PointCloud{})}, {"attached", Value::of(band)}, {"model", Value::of(model)},
-                        {"floor_z", Value::of(-1.2)}, {"noise_sigma", Value::of(0.024)}});
-  ASSERT_TRUE(out.at("found").get<bool>());
-  const Eigen::Matrix4d pose = out.at("pose").get<Pose>().matrix;
-  EXPECT_NEAR(pose(1, 3), 0.0, 0.03);
-  EXPECT_GT(pose(0, 3), 0.68);
-  EXPECT_LT(pose(0, 3), 0.82);
+  add_range_noise(band, 0.024f, 11);
+  expect_face_between(hypotheses_from_attached(band, {}, 0.024), 0.68, 0.82);
 }

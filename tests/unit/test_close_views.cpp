@@ -17,6 +17,7 @@ using namespace ladderflow;
 namespace {
 
 using test::add_ladder_front;
+using test::expect_face_between;
 using test::run;
 
 // The inside of a vertical cylinder wall, radius `r` around (cx, cy), from
@@ -180,12 +181,7 @@ TEST(LadderAxis, ANoisyFaceIsThickerByItsMeasuredNoise) {
   EXPECT_FALSE(run("registration.ladder_axis", params, inputs).at("found").get<bool>());
   inputs["noise_sigma"] = Value::of(0.05);
   const auto out = run("registration.ladder_axis", params, inputs);
-  ASSERT_TRUE(out.at("found").get<bool>());
-  const Eigen::Matrix4d pose = out.at("pose").get<Pose>().matrix;
-  EXPECT_NEAR(pose(2, 3), -1.2, 1e-9);
-  EXPECT_NEAR(pose(1, 3), 0.0, 0.03);
-  EXPECT_GT(pose(0, 3), 0.7);
-  EXPECT_LT(pose(0, 3), 0.85);
+  expect_face_between(out, 0.7, 0.85);
 }
 
 namespace {
