@@ -224,13 +224,13 @@ class Parser {
     }
   }
 
-  PortRef port_ref(const std::string& text, const YAML::Node& where, const char* role) {
+  // `what` opens the message when `text` is no node.port ("edge source", "until").
+  PortRef port_ref(const std::string& text, const YAML::Node& where, const char* what) {
     PortRef ref;
     ref.where = at(where);
     const std::size_t dot = text.find('.');
     if (dot == std::string::npos || dot == 0 || dot + 1 == text.size()) {
-      fail(where, (std::string(role) == "until" ? std::string("until") : std::string("edge ") + role) + " '" + text +
-                      "' must be written node.port");
+      fail(where, std::string(what) + " '" + text + "' must be written node.port");
       return ref;
     }
     ref.node = text.substr(0, dot);
@@ -258,18 +258,18 @@ class Parser {
           fail(item, "an edge is 'node.port -> node.port' or {from, to}, not '" + text + "'");
           continue;
         }
-        edge.from = port_ref(trim(text.substr(0, arrow)), item, "source");
-        edge.to = port_ref(trim(text.substr(arrow + 2)), item, "target");
+        edge.from = port_ref(trim(text.substr(0, arrow)), item, "edge source");
+        edge.to = port_ref(trim(text.substr(arrow + 2)), item, "edge target");
       } else if (item.IsMap()) {
         bool has_from = false, has_to = false;
         for (const auto& field : item) {
           const std::string key = this->key(field.first);
           if (!field.first.IsScalar()) continue;
           if (key == "from") {
-            edge.from = port_ref(scalar(field.second, "from"), field.second, "source");
+            edge.from = port_ref(scalar(field.second, "from"), field.second, "edge source");
             has_from = true;
           } else if (key == "to") {
-            edge.to = port_ref(scalar(field.second, "to"), field.second, "target");
+            edge.to = port_ref(scalar(field.second, "to"), field.second, "edge target");
             has_to = true;
           } else if (key == "feedback") {
             const std::string flag = scalar(field.second, "feedback");
@@ -278,7 +278,7 @@ class Parser {
           } else if (key == "initial") {
             edge.initial = raw(field.second);
           } else if (key == "next_scan_if") {
-            edge.next_scan_if = port_ref(scalar(field.second, "next_scan_if"), field.second, "condition");
+            edge.next_scan_if = port_ref(scalar(field.second, "next_scan_if"), field.second, "edge condition");
           } else {
             fail(field.first, "unknown key '" + key + "' in an edge (expected from, to, feedback, initial, next_scan_if)");
           }
@@ -308,7 +308,7 @@ class Parser {
       GraphOutputDef output;
       output.name = key(entry.first);
       if (!entry.first.IsScalar()) continue;
-      output.source = port_ref(scalar(entry.second, "outputs." + output.name), entry.second, "output");
+      output.source = port_ref(scalar(entry.second, "outputs." + output.name), entry.second, "edge output");
       graph.outputs.push_back(std::move(output));
     }
   }

@@ -87,14 +87,15 @@ class Validator {
     }
   }
 
-  const ValidatedNode* lookup(const PortRef& ref, std::size_t& index) {
+  // `unknown` opens the message for a node the graph does not have.
+  const ValidatedNode* lookup(const PortRef& ref, std::size_t& index, const char* unknown = "edge names unknown node") {
     auto it = node_index_.find(ref.node);
     if (it == node_index_.end()) {
       std::vector<std::string> ids;
       for (const auto& n : graph_.nodes) ids.push_back(n.id);
       // Nodes of unknown type were reported already; do not pile on.
       if (std::find(ids.begin(), ids.end(), ref.node) == ids.end())
-        fail(ref.where, "edge names unknown node '" + ref.node + "'" + did_you_mean(ref.node, ids));
+        fail(ref.where, std::string(unknown) + " '" + ref.node + "'" + did_you_mean(ref.node, ids));
       return nullptr;
     }
     index = it->second;
@@ -226,16 +227,8 @@ class Validator {
     if (!graph_.until) return;
     const PortRef& until = *graph_.until;
     if (until.node.empty()) return;  // malformed: the parser said so
-    if (!node_index_.count(until.node)) {
-      std::vector<std::string> ids;
-      for (const auto& n : graph_.nodes) ids.push_back(n.id);
-      // A node of unknown type was reported already.
-      if (std::find(ids.begin(), ids.end(), until.node) == ids.end())
-        fail(until.where, "until: no node '" + until.node + "'" + did_you_mean(until.node, ids));
-      return;
-    }
     std::size_t index = 0;
-    const ValidatedNode* node = lookup(until, index);
+    const ValidatedNode* node = lookup(until, index, "until: no node");
     if (!node) return;
     const PortSpec* port = node->type->contract.find_output(until.port);
     if (!port || port->type != PortType::Boolean) {

@@ -170,7 +170,8 @@ class GravityFrame : public Node {
     context.output("level_from_sensor", level);
     context.output("sensor_from_level", sensor);
     context.output("json", json.str());
-    // The floor fitted to every point within 3 cm, level by construction: up is its normal.
+    // The floor fitted to every point within 3 cm (level by construction: up
+    // is its normal), else the one the given sensor height puts there.
     context.output("floor_z_m", floor_z);
   }
 

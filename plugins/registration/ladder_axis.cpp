@@ -264,7 +264,6 @@ class LadderAxis : public Node {
       const char* kind;
     };
     std::vector<Hypothesis> made_hypotheses;
-    std::int64_t made = 0;
     // `axis_point` is on the ladder's middle line; the points seen reach
     // from `low` to `high` along `up` from it.
     const auto consider = [&](const char* kind, Eigen::Vector3d x, Eigen::Vector3d up, const Eigen::Vector3d& axis_point,
@@ -278,7 +277,6 @@ class LadderAxis : public Node {
       }
       if (up.cross(x).dot(-axis_point) < 0) x = -x;  // the climbing face toward the sensor
       const Eigen::Matrix4d T = frame(x, up, axis_point + foot * up);
-      ++made;
       made_hypotheses.push_back({T, shape_score * (0.1 + confirmed_share(T)), kind});
     };
     const auto height_score = [&](double height) { return std::min(1.0, height / size.height); };
@@ -369,7 +367,7 @@ class LadderAxis : public Node {
     }
     char line[200];
     std::snprintf(line, sizeof(line), "%lld hypotheses from %zu upright cluster(s); best: %s, score %.2f; runner-up: %s, score %.2f",
-                  static_cast<long long>(made), uprights.size(), best ? best->kind : "none", best ? best->score : 0.0,
+                  static_cast<long long>(made_hypotheses.size()), uprights.size(), best ? best->kind : "none", best ? best->score : 0.0,
                   runner_up ? runner_up->kind : "none", runner_up ? runner_up->score : 0.0);
     context.note(line);
     Pose best_pose, runner_up_pose;
@@ -380,8 +378,8 @@ class LadderAxis : public Node {
     context.output("runner_up", runner_up_pose);
     context.output("runner_up_score", runner_up ? runner_up->score : 0.0);
     context.output("has_runner_up", runner_up != nullptr);
-    context.output("found", made > 0);
-    context.output("hypotheses", made);
+    context.output("found", !made_hypotheses.empty());
+    context.output("hypotheses", static_cast<std::int64_t>(made_hypotheses.size()));
   }
 
  private:

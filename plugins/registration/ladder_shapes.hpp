@@ -138,10 +138,9 @@ Eigen::Matrix4d frame(const Eigen::Vector3d& x, const Eigen::Vector3d& up, const
 // A plane through a drum or a pipe leaves a strip of its front, or two
 // upright lines, that pass for a ladder's face or rails; a ladder bolted
 // to a wall has its brackets and the wall behind its face, none of its
-// cluster in front of it. So a piece
-// split off a cluster is no face when more than a quarter as many of the
-// cluster's points bulge out of it toward the sensor (at the origin),
-// within its outline and 0.3 m of it.
+// cluster in front of it. So a piece split off a cluster is no face when
+// more than a quarter as many of the cluster's points bulge out of it
+// toward the sensor (at the origin), within its outline and 0.3 m of it.
 inline bool bulges_in_front(const PointCloud& piece, const std::vector<int>& indices, const Eigen::Vector4f& plane,
                             const Upright& cluster, float band) {
   Eigen::Vector3f normal = plane.head<3>();

@@ -211,7 +211,8 @@ class ModelCoverage : public Node {
 
  private:
   // The verdict on one pose; `move` (-1 or 1) when the pose a pitch down
-  // or up the rails fits clearly better.
+  // or up the rails fits clearly better, or the rail is seen going on past
+  // the model's foot or top.
   struct Assessment {
     bool found = false;
     double score = 0;
