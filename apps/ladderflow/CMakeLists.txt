@@ -3,6 +3,7 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 add_executable(ladderflow
   main.cpp
+  process_memory.cpp
   command_line.cpp
   command_run.cpp
   command_validate.cpp

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "commands.hpp"
+#include "process_memory.hpp"
 #include "ladderflow/errors.hpp"
 
 namespace {
@@ -32,6 +33,7 @@ const char* kUsage =
 
 int main(int argc, char** argv) {
   using namespace ladderflow::cli;
+  keep_scan_memory();
   const std::map<std::string, int (*)(const Args&)> commands{
       {"run", command_run},           {"validate", command_validate},
       {"plugins", command_plugins},   {"dot", command_dot},

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -115,4 +116,45 @@ TEST(Cli, DotDrawsFeedbackEdgesDashed) {
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("digraph \"two_pass\""), std::string::npos);
   EXPECT_NE(r.output.find("\"acc\" -> \"acc\" [label=\"out > previous\", style=dashed"), std::string::npos) << r.output;
+}
+
+namespace {
+// The result without what the clock decides (every "ms" and timing field).
+nlohmann::json without_times(nlohmann::json json) {
+  if (json.is_object()) {
+    nlohmann::json kept = nlohmann::json::object();
+    for (auto& [key, value] : json.items())
+      if (key != "ms" && key != "timing_ms" && key != "node_ms") kept[key] = without_times(value);
+    return kept;
+  }
+  if (json.is_array())
+    for (auto& value : json) value = without_times(value);
+  return json;
+}
+}  // namespace
+
+// The process keeps its freed memory and asks for huge pages (apps/ladderflow/
+// process_memory.hpp); with glibc's own settings the result is the same, bit
+// for bit, and right.
+TEST(Cli, TheProcessMemorySettingChangesNoResult) {
+  const auto dir = ladderflow::test::temporary_dir("cli_memory");
+  const std::string graph = ladderflow::test::source_dir() + "/graphs/ladder.yaml";
+  nlohmann::json results[2];
+  const char* environments[2] = {"", "LADDERFLOW_MALLOC=system"};
+  for (int i = 0; i < 2; ++i) {
+    const std::string out = dir + "/r" + std::to_string(i) + ".json";
+    const auto r = ladderflow::test::run_cli_in(dir, "run " + graph + " --quiet --threads 2 --output " + out, environments[i]);
+    ASSERT_EQ(r.status, 0) << environments[i] << "\n" << r.output;
+    std::ifstream in(out);
+    results[i] = nlohmann::json::parse(in);
+  }
+  EXPECT_EQ(without_times(results[0]).dump(), without_times(results[1]).dump());
+  std::ifstream truth_file(ladderflow::test::source_dir() + "/data/scans/pattern1.truth.json");
+  const auto truth = nlohmann::json::parse(truth_file)["ladders"][0]["T_sensor_model"];
+  ASSERT_TRUE(results[0]["found"].get<bool>());
+  const auto& pose = results[0]["T_sensor_model"];
+  const double dx = pose[0][3].get<double>() - truth[0][3].get<double>();
+  const double dy = pose[1][3].get<double>() - truth[1][3].get<double>();
+  const double dz = pose[2][3].get<double>() - truth[2][3].get<double>();
+  EXPECT_LT(std::sqrt(dx * dx + dy * dy + dz * dz), 0.02);
 }
