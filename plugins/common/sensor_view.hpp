@@ -106,8 +106,16 @@ class SensorView {
   // the checked object's own nearest surface in p's direction; a return
   // hides p when it is nearer than that (and than p) by `margin_m`, and
   // within half the lateral distance of p's line of sight.
+  //
+  // With `exact_window` (what the verification uses), a beam counts as
+  // having looked at p only from a cell whose centre lies within the
+  // lateral angle of p's direction; else from any cell of the window of
+  // whole cells that angle spans around p's cell, which reaches up to two
+  // cells farther (measured on 64-ring lidars, a third of the model points
+  // it expected lay 3 to 5 cm from every beam at 3 m, and almost none was
+  // confirmed within 3 cm).
   Sight sight(const Eigen::Vector3f& p, double lateral_m, double margin_m,
-              double front_m = std::numeric_limits<double>::infinity()) const {
+              double front_m = std::numeric_limits<double>::infinity(), bool exact_window = false) const {
     const double range = p.norm();
     if (!(range > 1e-6)) return Sight::Unsampled;
     const double limit = std::min(range, front_m) - margin_m;
@@ -116,6 +124,36 @@ class SensorView {
     const int de = static_cast<int>(std::ceil(theta / cell_));
     const int da = azimuth_span(p, theta);
     const int he = (de + 1) / 2, ha = (da + 1) / 2;
+    if (exact_window) {
+      // Hidden: a return nearer than the limit in the inner window.
+      for (int e = std::max(0, e0 - he); e <= std::min(elevations_ - 1, e0 + he); ++e) {
+        bool hidden = false;
+        visit_row(e, a0 - ha, a0 + ha, [&](int, float r) { return hidden = r < limit; });
+        if (hidden) return Sight::Hidden;
+      }
+      if (e0 < lowest_ || e0 > highest_) return Sight::Unsampled;
+      // The cells whose centres lie within theta of p's direction (and at
+      // least p's own): in cell units, row e's centre is at e + 0.5.
+      const double elevation = approx_atan2(p.z(), std::sqrt(p.x() * p.x() + p.y() * p.y()));
+      const double azimuth = approx_atan2(p.y(), p.x());
+      const double te = (elevation + M_PI / 2) / cell_, ta = (azimuth + M_PI) / cell_;
+      const double reach_e = std::max(0.5, theta / cell_);
+      const double reach_a = std::max(0.5, theta / (cell_ * std::max(0.05, std::cos(elevation))));
+      const int e_lo = static_cast<int>(std::ceil(te - reach_e - 0.5)), e_hi = static_cast<int>(std::floor(te + reach_e - 0.5));
+      const int a_lo = static_cast<int>(std::ceil(ta - reach_a - 0.5)), a_hi = static_cast<int>(std::floor(ta + reach_a - 0.5));
+      bool sampled = false;
+      for (int e = std::max(0, e_lo); e <= std::min(elevations_ - 1, e_hi) && !sampled; ++e)
+        visit_row(e, a_lo, a_hi, [&](int, float) { return sampled = true; });
+      if (sampled) return Sight::Expected;
+      const auto any_in_rows = [&](int from, int to) {
+        bool any = false;
+        for (int e = std::max(0, from); e <= std::min(elevations_ - 1, to) && !any; ++e)
+          visit_row(e, a0 - da, a0 + da, [&](int, float) { return any = true; });
+        return any;
+      };
+      if (any_in_rows(e_hi + 1, e0 + gap_cells_) && any_in_rows(e0 - gap_cells_, e_lo - 1)) return Sight::Unsampled;
+      return Sight::Expected;
+    }
     // Hidden: a return nearer than the limit in the inner window (half as
     // wide each way). Sampled: any return in the whole window. Once one is
     // found, only the inner window's cells can change the answer.

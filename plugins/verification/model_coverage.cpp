@@ -74,6 +74,11 @@ class ModelCoverage : public Node {
            "the sensor's coarsest angular step: far away its samples are sparser than inlier_m, so a model point "
            "is confirmed within 0.8 x range x this angle when that is larger")
         .range(0, 10).with_unit("deg");
+    c.boolean("exact_sight_window", true,
+              "a model point is expected where a beam passed within the inlier distance of it, judged from the cells "
+              "whose centres lie that close (true), or from every cell of the window of whole cells around its own, "
+              "which reaches up to two cells farther (false): between a sparse lidar's rings that counted points no "
+              "beam came near");
     c.real("min_coverage", 0.5, "share of visible model points that must be confirmed").range(0, 1);
     c.real("min_coverage_without_holes", 0.62,
            "the share needed when the holes cannot be judged (near edge on): without them a post or a plank "
@@ -116,6 +121,7 @@ class ModelCoverage : public Node {
 
   void configure(const Params& p) override {
     inlier_ = p.real("inlier_m");
+    exact_window_ = p.boolean("exact_sight_window");
     angular_step_ = p.real("angular_step_deg") * M_PI / 180.0;
     min_coverage_ = p.real("min_coverage");
     coverage_sigmas_ = p.real("coverage_sigmas");
@@ -347,7 +353,7 @@ class ModelCoverage : public Node {
     const auto in_sight = [&](const Eigen::Vector3f& p, std::size_t* hidden, std::size_t* unsampled) {
       if (p.norm() >= max_range_) return false;
       if (!sight.view) return true;
-      switch (sight.view->sight(sight.to_sensor_frame * p, inlier_at(p), margin_, model_front.nearest(p))) {
+      switch (sight.view->sight(sight.to_sensor_frame * p, inlier_at(p), margin_, model_front.nearest(p), exact_window_)) {
         case SensorView::Sight::Hidden: return ++*hidden, false;
         case SensorView::Sight::Unsampled: return ++*unsampled, false;
         default: return true;
@@ -442,6 +448,7 @@ class ModelCoverage : public Node {
 
   double min_coverage_without_holes_ = 0.62, max_hidden_share_ = 0.5, coverage_sigmas_ = 0;
   double min_coverage_partial_ = 0, partial_view_share_ = 0.5;
+  bool exact_window_ = true;
   double inlier_ = 0.03, angular_step_ = 0.6 * M_PI / 180, min_coverage_ = 0.5, max_range_ = 30, hole_grid_ = 0.03,
          max_hole_occupancy_ = 0.25, margin_ = 0.25, shift_margin_ = 0.05;
   std::size_t min_visible_ = 150, min_hole_samples_ = 60, min_end_samples_ = 5;

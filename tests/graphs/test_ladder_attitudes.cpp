@@ -291,6 +291,29 @@ TEST(LadderAttitude, ADrumIsNoLadderToANoisyTiltedLidar) {
   EXPECT_FALSE(o.found) << o.reason;
 }
 
+// A free ladder 3 m away, leaning 18 deg, from a 64-ring lidar with a
+// 90 deg field of view and 2.6 cm of range noise: its rings 7.5 cm apart
+// there. The pose is right, and a third of the model lies 3 to 5 cm from
+// every beam; counted as expected, those left it at 43% of the 50% it
+// needs. Judged on where beams passed within 3 cm, it is confirmed.
+TEST(LadderAttitude, AFreeLadderBetweenASparseLidarsRingsIsConfirmed) {
+  const Outcome o = run_on_scene(
+      "name: rings\nseed: 815713\n"
+      "sensor: {type: spinning_lidar, height_m: 0.525, roll_deg: 0.138, pitch_deg: 8.135, yaw_deg: 59.376, "
+      "noise_sigma_m: 0.026, rings: 64, vertical_fov_deg: 90, columns: 2048}\n"
+      "room: {x_m: [-1.668, 4.619], y_m: [-4.965, 2.486], wall_height_m: 3.801}\n"
+      "objects:\n"
+      "  - {type: drum, center_m: [1.11, -2.184], radius_m: 0.314, height_m: 0.832}\n"
+      "  - {type: drum, center_m: [0.611, 1.832], radius_m: 0.29, height_m: 0.639}\n"
+      "  - {type: drum, center_m: [0.925, -1.376], radius_m: 0.231, height_m: 0.906}\n"
+      "  - {type: pipe, from_m: [1.563, -1.98, 1.052], to_m: [-0.788, -1.612, 1.052], radius_m: 0.091}\n"
+      "  - {type: pipe, from_m: [1.763, -1.954, 1.941], to_m: [0.908, 0.116, 1.941], radius_m: 0.056}\n"
+      "  - {type: drum, center_m: [-1.132, -3.5], radius_m: 0.253, height_m: 0.813}\n"
+      "ladders:\n  - {position_m: [2.095, -2.214], yaw_deg: 87.24, lean_deg: 17.941}\n",
+      "rings");
+  expect_right_pose(o, "between the rings");
+}
+
 // A fixed ladder on a tower's wall 0.8 m away, from a 32-ring lidar 1.4 m
 // up, its field of view ending 0.8 m above the floor: nothing in the scan
 // says which rung is which. With gravity given the pose is one pitch too

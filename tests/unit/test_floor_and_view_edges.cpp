@@ -195,6 +195,31 @@ TEST(SensorView, NothingBeyondTheLastLineOfTheFieldOfViewIsExpected) {
   EXPECT_EQ(view.sight(Eigen::Vector3f(2, 0, top + 0.02f), 0.03, 0.25), SensorView::Sight::Unsampled);
 }
 
+// A 64-ring lidar with a 90 deg field of view: its rings 1.43 deg apart,
+// 8.7 cm on a wall 3.5 m ahead. Midway between two rings no beam passed
+// within 3 cm, though one passed within the window of whole cells around
+// the point's own; 0.7 cm from a ring one did.
+TEST(SensorView, BetweenASparseLidarsRingsTheExactWindowExpectsNothing) {
+  PointCloud wall;
+  for (int ring = 0; ring < 64; ++ring) {
+    const double e = (-45 + ring * 90.0 / 63) * M_PI / 180;
+    for (double a = -0.6; a <= 0.6; a += 0.003)
+      wall.points.emplace_back(3.5f, static_cast<float>(3.5 * std::tan(a)), static_cast<float>(3.5 / std::cos(a) * std::tan(e)));
+  }
+  const SensorView view(wall.points, Eigen::Vector3f(1, 0, 0), 0.7);
+  const float inf = std::numeric_limits<float>::infinity();
+  const Eigen::Vector3f midway(3.5f, 0, 0);  // 0.71 deg (4.4 cm) from the rings either side
+  EXPECT_EQ(view.sight(midway, 0.03, 0.25, inf, true), SensorView::Sight::Unsampled);
+  EXPECT_EQ(view.sight(midway, 0.03, 0.25, inf, false), SensorView::Sight::Expected);
+  const Eigen::Vector3f near_ring(3.5f, 0, static_cast<float>(3.5 * std::tan(0.6 * M_PI / 180)));  // 0.11 deg (0.7 cm) under one
+  EXPECT_EQ(view.sight(near_ring, 0.03, 0.25, inf, true), SensorView::Sight::Expected);
+  EXPECT_EQ(view.sight(near_ring, 0.03, 0.25, inf, false), SensorView::Sight::Expected);
+  // Behind the wall on a ring's line: hidden, either way.
+  const Eigen::Vector3f behind(4.5f, 0, static_cast<float>(4.5 * std::tan(45.0 / 63 * M_PI / 180)));
+  EXPECT_EQ(view.sight(behind, 0.03, 0.25, inf, true), SensorView::Sight::Hidden);
+  EXPECT_EQ(view.sight(behind, 0.03, 0.25, inf, false), SensorView::Sight::Hidden);
+}
+
 // A view of cones keeps the returns of each: a wall 2 m ahead behind a
 // point hides it where a cone takes the wall in, and nothing hides it
 // where no cone does (no return is kept there).

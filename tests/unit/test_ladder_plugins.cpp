@@ -157,6 +157,10 @@ TEST(IcpCloud, RefinesAnOffsetStartAndSnapsToTheFloor) {
   const Eigen::AngleAxisd relative(Eigen::Matrix3d(truth.topLeftCorner<3, 3>().transpose() * pose.topLeftCorner<3, 3>()));
   EXPECT_LT(relative.angle() * 180 / M_PI, 0.3);
   EXPECT_NEAR(pose(2, 3), -1.1, 1e-9);
+  // The scan is the model's own points: the fit's residual is far under the last distance (2 cm).
+  const double rms = out.at("rms_m").get<double>();
+  EXPECT_TRUE(std::isfinite(rms));
+  EXPECT_LT(rms, 0.005);
 }
 
 TEST(IcpCloud, AStepWithTooFewPairsStopsWithoutPclWritingToStderr) {
