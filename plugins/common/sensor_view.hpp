@@ -141,17 +141,9 @@ class SensorView {
       const double reach_a = std::max(0.5, theta / (cell_ * std::max(0.05, std::cos(elevation))));
       const int e_lo = static_cast<int>(std::ceil(te - reach_e - 0.5)), e_hi = static_cast<int>(std::floor(te + reach_e - 0.5));
       const int a_lo = static_cast<int>(std::ceil(ta - reach_a - 0.5)), a_hi = static_cast<int>(std::floor(ta + reach_a - 0.5));
-      bool sampled = false;
-      for (int e = std::max(0, e_lo); e <= std::min(elevations_ - 1, e_hi) && !sampled; ++e)
-        visit_row(e, a_lo, a_hi, [&](int, float) { return sampled = true; });
-      if (sampled) return Sight::Expected;
-      const auto any_in_rows = [&](int from, int to) {
-        bool any = false;
-        for (int e = std::max(0, from); e <= std::min(elevations_ - 1, to) && !any; ++e)
-          visit_row(e, a0 - da, a0 + da, [&](int, float) { return any = true; });
-        return any;
-      };
-      if (any_in_rows(e_hi + 1, e0 + gap_cells_) && any_in_rows(e0 - gap_cells_, e_lo - 1)) return Sight::Unsampled;
+      if (any_return(e_lo, e_hi, a_lo, a_hi)) return Sight::Expected;
+      if (any_return(e_hi + 1, e0 + gap_cells_, a0 - da, a0 + da) && any_return(e0 - gap_cells_, e_lo - 1, a0 - da, a0 + da))
+        return Sight::Unsampled;
       return Sight::Expected;
     }
     // Hidden: a return nearer than the limit in the inner window (half as
@@ -181,17 +173,20 @@ class SensorView {
     if (e0 < lowest_ || e0 > highest_) return Sight::Unsampled;
     if (sampled) return Sight::Expected;
     // Between two lines of the scan: returns a little above and a little below.
-    const auto any_in_rows = [&](int from, int to) {
-      bool any = false;
-      for (int e = std::max(0, from); e <= std::min(elevations_ - 1, to) && !any; ++e)
-        visit_row(e, a0 - da, a0 + da, [&](int, float) { return any = true; });
-      return any;
-    };
-    if (any_in_rows(e0 + de + 1, e0 + gap_cells_) && any_in_rows(e0 - gap_cells_, e0 - de - 1)) return Sight::Unsampled;
+    if (any_return(e0 + de + 1, e0 + gap_cells_, a0 - da, a0 + da) && any_return(e0 - gap_cells_, e0 - de - 1, a0 - da, a0 + da))
+      return Sight::Unsampled;
     return Sight::Expected;
   }
 
  private:
+  // Whether any cell of rows e_from..e_to, columns a_from..a_to (around
+  // the circle) holds a return.
+  bool any_return(int e_from, int e_to, int a_from, int a_to) const {
+    bool any = false;
+    for (int e = std::max(0, e_from); e <= std::min(elevations_ - 1, e_to) && !any; ++e)
+      visit_row(e, a_from, a_to, [&](int, float) { return any = true; });
+    return any;
+  }
   int azimuth_span(const Eigen::Vector3f& p, double theta) const {
     const double elevation = std::asin(std::clamp(static_cast<double>(p.z()) / p.norm(), -1.0, 1.0));
     return std::min(azimuths_ / 2, static_cast<int>(std::ceil(theta / (cell_ * std::max(0.05, std::cos(elevation))))));
