@@ -71,6 +71,13 @@ class IcpCloud : public Node {
     c.boolean("wall_yaw", false,
               "when a flat upright wall shows 8 to 40 cm behind the result's face, turn it about the vertical until its face "
               "is parallel to the wall (a fixed ladder's brackets hold it so; a noisy short view leaves its yaw loose)");
+    c.real("upright_by_a_wall_deg", 0,
+           "with wall_yaw: when the wall is found behind the face, a lean under this many degrees is taken as none, "
+           "whatever the view's span (a ladder on brackets stands upright: seen close up over a metre or two, ICP "
+           "leaves its lean loose by a degree or so, and the origin on the floor far below swings with it, where "
+           "the level frame's up is good to a hundredth of a degree on most scans); 0: off")
+        .range(0, 90)
+        .with_unit("deg");
     c.boolean("rung_phase_search", false,
               "with no floor known, first slide the start along its rails (2 cm steps, within half a rung pitch) to where "
               "the most model points find the scene: ICP's correspondences are shorter than the gap between rungs");
@@ -91,6 +98,7 @@ class IcpCloud : public Node {
     rung_phase_ = p.boolean("rung_phase_search");
     level_rungs_ = p.boolean("level_rungs");
     wall_yaw_ = p.boolean("wall_yaw");
+    upright_by_wall_ = p.real("upright_by_a_wall_deg") * M_PI / 180.0;
   }
 
   void process(ProcessContext& context) override {
@@ -287,14 +295,31 @@ class IcpCloud : public Node {
     if (face.norm() < 0.5) return;
     const double turn = std::atan2(face.x() * facing.y() - face.y() * facing.x(), face.dot(facing));
     const double angle = std::abs(turn) > M_PI / 2 ? (turn > 0 ? turn - M_PI : turn + M_PI) : turn;  // the wall's normal either way
-    if (std::abs(angle) > 12 * M_PI / 180 || std::abs(angle) < 1e-6) return;
+    if (std::abs(angle) > 12 * M_PI / 180) return;
     Eigen::Vector3d centre;
     if (matched_centre(source, target_index, centre) < 10) return;
-    const Eigen::Matrix3d about_up = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    pose.topLeftCorner<3, 3>() = about_up * R;
-    pose.block<3, 1>(0, 3) = centre + about_up * (origin - centre);
+    if (std::abs(angle) >= 1e-6) {
+      const Eigen::Matrix3d about_up = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      pose.topLeftCorner<3, 3>() = about_up * R;
+      pose.block<3, 1>(0, 3) = centre + about_up * (origin - centre);
+      char line[120];
+      std::snprintf(line, sizeof(line), "a wall %zu points strong behind it: turned %.1f deg to face out of it", wall.size(), angle * 180 / M_PI);
+      context.note(line);
+    }
+    if (upright_by_wall_ > 0) upright_by_the_wall(pose, centre, context);
+  }
+
+  // See upright_by_a_wall_deg: the rails turned onto the frame's z about
+  // the matched points' centre.
+  void upright_by_the_wall(Eigen::Matrix4d& pose, const Eigen::Vector3d& centre, ProcessContext& context) const {
+    const Eigen::Vector3d rails = pose.block<3, 1>(0, 2);
+    const double lean = std::acos(std::clamp(rails.z(), -1.0, 1.0));
+    if (lean >= upright_by_wall_ || lean < 1e-9) return;
+    const Eigen::Matrix3d upright = Eigen::Quaterniond::FromTwoVectors(rails, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    pose.topLeftCorner<3, 3>() = upright * pose.topLeftCorner<3, 3>();
+    pose.block<3, 1>(0, 3) = centre + upright * (pose.block<3, 1>(0, 3) - centre);
     char line[120];
-    std::snprintf(line, sizeof(line), "a wall %zu points strong behind it: turned %.1f deg to face out of it", wall.size(), angle * 180 / M_PI);
+    std::snprintf(line, sizeof(line), "a lean of %.1f deg by the wall taken as none", lean * 180 / M_PI);
     context.note(line);
   }
 
@@ -333,6 +358,7 @@ class IcpCloud : public Node {
   float min_facing_cosine_ = 0.05f;
   double upright_within_ = 0, short_view_ = 1.2;
   bool rung_phase_ = false, level_rungs_ = false, wall_yaw_ = false;
+  double upright_by_wall_ = 0;
 };
 
 }  // namespace

@@ -314,6 +314,25 @@ TEST(LadderAttitude, AFreeLadderBetweenASparseLidarsRingsIsConfirmed) {
   expect_right_pose(o, "between the rings");
 }
 
+// A fixed ladder 0.9 m away on a flat wall, from a 64-ring lidar rolled
+// 29 deg, with 2.6 cm of range noise: ICP leaves the lean of its short
+// view 1.3 deg off, and the origin on the floor 1.7 m below the view moved
+// with it (4.2 cm off). By the wall behind it the ladder stands upright,
+// and the level frame's up is better than that lean.
+TEST(LadderAttitude, AFixedLadderSeenCloseStandsUprightByItsWall) {
+  const Outcome o = run_on_scene(
+      "name: upright\nseed: 823684\n"
+      "sensor: {type: spinning_lidar, height_m: 1.561, roll_deg: 29.245, pitch_deg: -8.715, yaw_deg: -10.745, "
+      "noise_sigma_m: 0.026, rings: 64, vertical_fov_deg: 45, columns: 1024}\n"
+      "room: {x_m: [-2.459, 2.229], y_m: [-2.152, 3.414], wall_height_m: 3.616}\n"
+      "objects: []\n"
+      "ladders:\n  - {position_m: [0.479, 0.805], mounting: fixed, wall: flat, standoff_m: 0.177, yaw_deg: 131.685, "
+      "wall_width_m: 3.651, model: {height_m: 3.116}}\n",
+      "upright");
+  expect_right_pose(o, "by its wall");
+  EXPECT_LT(o.error.position_m, 0.015) << o.reason;
+}
+
 // A fixed ladder on a tower's wall 0.8 m away, from a 32-ring lidar 1.4 m
 // up, its field of view ending 0.8 m above the floor: nothing in the scan
 // says which rung is which. With gravity given the pose is one pitch too

@@ -377,3 +377,43 @@ TEST(IcpCloud, WallYawTurnsTheFaceParallelToTheWallBehindIt) {
   no_wall.normals.resize(ladder_points);
   EXPECT_NEAR(off_the_wall_deg(no_wall, true), 6.0, 0.5);
 }
+
+// A fixed ladder whose points show it leaning 1.5 deg off the vertical
+// (ICP leaves a close view's lean loose by about that), a wall 22 cm
+// behind it: with upright_by_a_wall_deg 2 the rails are turned upright;
+// without the option, without the wall, or leaning more than the option
+// allows, the lean stays.
+TEST(IcpCloud, UprightByAWallTakesASmallLeanAsNone) {
+  const Model model = test::ladder_model(20000);
+  const Eigen::Matrix4d upright = test::facing_pose(1.2, 0.0, 90, -1.2);
+  const Eigen::Vector3d wall_normal = upright.block<3, 1>(0, 1);
+  const auto leaning = [&](double deg) {
+    Eigen::Matrix4d pose = upright;
+    pose.topLeftCorner<3, 3>() = Eigen::AngleAxisd(deg * M_PI / 180, upright.block<3, 1>(0, 0)).toRotationMatrix() * upright.topLeftCorner<3, 3>();
+    return pose;
+  };
+  const auto scan_of = [&](const Eigen::Matrix4d& pose, bool with_wall) {
+    PointCloud scan = test::visible_scan(model, pose, -1.2, 0.6, true);
+    if (!with_wall) return scan;
+    for (double a = -0.6; a <= 0.6; a += 0.02)
+      for (double z = -1.2; z <= 0.6; z += 0.02) {
+        const Eigen::Vector3d p = upright.topRightCorner<3, 1>() - 0.22 * wall_normal + a * upright.block<3, 1>(0, 0) + Eigen::Vector3d(0, 0, z + 1.2);
+        scan.points.push_back(p.cast<float>());
+        scan.normals.push_back(wall_normal.cast<float>());
+      }
+    return scan;
+  };
+  const auto lean_deg = [&](double lean, bool with_wall, double upright_by_a_wall_deg) {
+    const Eigen::Matrix4d start = leaning(lean);
+    Params params;
+    params.set("wall_yaw", true);
+    params.set("upright_by_a_wall_deg", upright_by_a_wall_deg);
+    const auto out = run("registration.icp_cloud", params,
+                         {{"model", Value::of(model.cloud)}, {"scene", Value::of(scan_of(start, with_wall))}, {"initial", Value::of(Pose{start})}});
+    return std::acos(std::clamp(out.at("pose").get<Pose>().matrix(2, 2), -1.0, 1.0)) * 180 / M_PI;
+  };
+  EXPECT_LT(lean_deg(1.5, true, 2), 0.01);
+  EXPECT_NEAR(lean_deg(1.5, true, 0), 1.5, 0.3);
+  EXPECT_NEAR(lean_deg(1.5, false, 2), 1.5, 0.3);
+  EXPECT_NEAR(lean_deg(3.0, true, 2), 3.0, 0.3);
+}
