@@ -64,7 +64,23 @@ class SensorView {
       axes.push_back(cone.centre.normalized());
       cos_cones.push_back(static_cast<float>(std::cos(cone.angle_rad)));
     }
+    // One cone around them all rejects most returns with one product: a
+    // return within a cone lies within that cone's angle plus its axis's
+    // angle from the mean axis (and a milliradian for rounding).
+    Eigen::Vector3f mean_axis = Eigen::Vector3f::Zero();
+    for (const auto& axis : axes) mean_axis += axis;
+    double bound = M_PI;
+    if (!everywhere && mean_axis.norm() > 1e-3f) {
+      mean_axis.normalize();
+      bound = 0;
+      for (std::size_t k = 0; k < axes.size(); ++k)
+        bound = std::max(bound, std::acos(std::clamp(static_cast<double>(mean_axis.dot(axes[k])), -1.0, 1.0)) + cones[k].angle_rad);
+      bound += 1e-3;
+    }
+    const bool bounded = bound < M_PI;
+    const float cos_bound = static_cast<float>(std::cos(std::min(bound, M_PI)));
     const auto in_a_cone = [&](const Eigen::Vector3f& p, float range) {
+      if (bounded && p.dot(mean_axis) < cos_bound * range) return false;
       for (std::size_t k = 0; k < axes.size(); ++k)
         if (!(p.dot(axes[k]) < cos_cones[k] * range)) return true;
       return false;
