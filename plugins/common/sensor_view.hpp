@@ -93,9 +93,12 @@ class SensorView {
         const Eigen::Vector3f& p = points[i];
         const float range = p.norm();
         if (!(range > 1e-6f) || !std::isfinite(range)) continue;
-        if (i % 8 == 0) rows[i / 8] = elevation_cell(p);  // a sample is enough for the field of view
-        if (!everywhere && !in_a_cone(p, range)) continue;
-        cell_of[i] = static_cast<std::uint32_t>(azimuth_cell(p) + elevation_cell(p) * azimuths_);
+        const bool sampled = i % 8 == 0;  // a sample is enough for the field of view
+        const bool kept = everywhere || in_a_cone(p, range);
+        if (!sampled && !kept) continue;
+        const int e = elevation_cell(p, approx_elevation(p));
+        if (sampled) rows[i / 8] = e;
+        if (kept) cell_of[i] = static_cast<std::uint32_t>(azimuth_cell(p, approx_azimuth(p)) + e * azimuths_);
       }
     });
     place_window(cell_of);
@@ -136,7 +139,8 @@ class SensorView {
     if (!(range > 1e-6)) return Sight::Unsampled;
     const double limit = std::min(range, front_m) - margin_m;
     const double theta = std::min(0.5, lateral_m / range);
-    const int e0 = elevation_cell(p), a0 = azimuth_cell(p);
+    const float elevation = approx_elevation(p), azimuth = approx_azimuth(p);
+    const int e0 = elevation_cell(p, elevation), a0 = azimuth_cell(p, azimuth);
     const int de = static_cast<int>(std::ceil(theta / cell_));
     const int da = azimuth_span(p, theta);
     const int he = (de + 1) / 2, ha = (da + 1) / 2;
@@ -150,11 +154,9 @@ class SensorView {
       if (e0 < lowest_ || e0 > highest_) return Sight::Unsampled;
       // The cells whose centres lie within theta of p's direction (and at
       // least p's own): in cell units, row e's centre is at e + 0.5.
-      const double elevation = approx_atan2(p.z(), std::sqrt(p.x() * p.x() + p.y() * p.y()));
-      const double azimuth = approx_atan2(p.y(), p.x());
       const double te = (elevation + M_PI / 2) / cell_, ta = (azimuth + M_PI) / cell_;
       const double reach_e = std::max(0.5, theta / cell_);
-      const double reach_a = std::max(0.5, theta / (cell_ * std::max(0.05, std::cos(elevation))));
+      const double reach_a = std::max(0.5, theta / (cell_ * std::max(0.05, std::cos(static_cast<double>(elevation)))));
       const int e_lo = static_cast<int>(std::ceil(te - reach_e - 0.5)), e_hi = static_cast<int>(std::floor(te + reach_e - 0.5));
       const int a_lo = static_cast<int>(std::ceil(ta - reach_a - 0.5)), a_hi = static_cast<int>(std::floor(ta + reach_a - 0.5));
       if (any_return(e_lo, e_hi, a_lo, a_hi)) return Sight::Expected;
@@ -248,14 +250,17 @@ class SensorView {
     height_ = high - low + 1;
     nearest_.assign(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_), std::numeric_limits<float>::infinity());
   }
-  // floor((atan2f + offset) / cell) as before, atan2f called only near a cell's edge (angle_cell.hpp).
-  int azimuth_cell(const Eigen::Vector3f& p) const {
-    const int a = cells_.of(approx_atan2(p.y(), p.x()), M_PI, [&] { return std::atan2(p.y(), p.x()); });
+  // The cells are floor((atan2f + offset) / cell) as before, atan2f called
+  // only near a cell's edge (angle_cell.hpp); sight() works the polynomial
+  // angles out once for both the cells and its exact window.
+  static float approx_azimuth(const Eigen::Vector3f& p) { return approx_atan2(p.y(), p.x()); }
+  static float approx_elevation(const Eigen::Vector3f& p) { return approx_atan2(p.z(), std::sqrt(p.x() * p.x() + p.y() * p.y())); }
+  int azimuth_cell(const Eigen::Vector3f& p, float approx) const {
+    const int a = cells_.of(approx, M_PI, [&] { return std::atan2(p.y(), p.x()); });
     return std::clamp(a, 0, azimuths_ - 1);
   }
-  int elevation_cell(const Eigen::Vector3f& p) const {
-    const int e = cells_.of(approx_atan2(p.z(), std::sqrt(p.x() * p.x() + p.y() * p.y())), M_PI / 2,
-                            [&] { return std::atan2(p.z(), std::hypot(p.x(), p.y())); });
+  int elevation_cell(const Eigen::Vector3f& p, float approx) const {
+    const int e = cells_.of(approx, M_PI / 2, [&] { return std::atan2(p.z(), std::hypot(p.x(), p.y())); });
     return std::clamp(e, 0, elevations_ - 1);
   }
 

@@ -206,6 +206,17 @@ class IcpCloud : public Node {
   }
 
  private:
+  // The pose turned by `turn` about `centre`: what the scan pins there stays.
+  static void turn_about(Eigen::Matrix4d& pose, const Eigen::Matrix3d& turn, const Eigen::Vector3d& centre) {
+    pose.topLeftCorner<3, 3>() = turn * pose.topLeftCorner<3, 3>();
+    pose.block<3, 1>(0, 3) = centre + turn * (pose.block<3, 1>(0, 3) - centre);
+  }
+  // Its rails turned onto the frame's z (up, in a level frame) about `centre`.
+  static void stand_upright(Eigen::Matrix4d& pose, const Eigen::Vector3d& centre) {
+    turn_about(pose, Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d(pose.block<3, 1>(0, 2)), Eigen::Vector3d::UnitZ()).toRotationMatrix(),
+               centre);
+  }
+
   // See rung_phase_search. A hypothesis with no floor under it has its
   // foot wherever its cluster ended, so its rungs may lie anywhere
   // between the scan's; the rails fit at every phase, the rungs at one.
@@ -299,9 +310,7 @@ class IcpCloud : public Node {
     Eigen::Vector3d centre;
     if (matched_centre(source, target_index, centre) < 10) return;
     if (std::abs(angle) >= 1e-6) {
-      const Eigen::Matrix3d about_up = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-      pose.topLeftCorner<3, 3>() = about_up * R;
-      pose.block<3, 1>(0, 3) = centre + about_up * (origin - centre);
+      turn_about(pose, Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix(), centre);
       char line[120];
       std::snprintf(line, sizeof(line), "a wall %zu points strong behind it: turned %.1f deg to face out of it", wall.size(), angle * 180 / M_PI);
       context.note(line);
@@ -315,9 +324,7 @@ class IcpCloud : public Node {
     const Eigen::Vector3d rails = pose.block<3, 1>(0, 2);
     const double lean = std::acos(std::clamp(rails.z(), -1.0, 1.0));
     if (lean >= upright_by_wall_ || lean < 1e-9) return;
-    const Eigen::Matrix3d upright = Eigen::Quaterniond::FromTwoVectors(rails, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    pose.topLeftCorner<3, 3>() = upright * pose.topLeftCorner<3, 3>();
-    pose.block<3, 1>(0, 3) = centre + upright * (pose.block<3, 1>(0, 3) - centre);
+    stand_upright(pose, centre);
     char line[120];
     std::snprintf(line, sizeof(line), "a lean of %.1f deg by the wall taken as none", lean * 180 / M_PI);
     context.note(line);
@@ -341,9 +348,7 @@ class IcpCloud : public Node {
     const double lean = std::acos(std::clamp(rails.z(), -1.0, 1.0));
     if (matched < 10 || high - low >= short_view_ || lean >= upright_within_ || lean == 0) return;
     centre /= static_cast<double>(matched);
-    const Eigen::Matrix3d turn = Eigen::Quaterniond::FromTwoVectors(rails, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    pose.topLeftCorner<3, 3>() = turn * pose.topLeftCorner<3, 3>();
-    pose.block<3, 1>(0, 3) = centre + turn * (pose.block<3, 1>(0, 3) - centre);
+    stand_upright(pose, centre);
     char line[160];
     std::snprintf(line, sizeof(line), "matched points span %.2f m along the rails: a lean of %.1f deg taken as none", high - low,
                   lean * 180 / M_PI);
