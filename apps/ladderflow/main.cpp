@@ -1,6 +1,7 @@
 // ladderflow: runs, checks and inspects dataflow graphs of point-cloud
 // plugins. Exit status: 0 success (also when no ladder is found), 1 a
 // failure while running, 2 a usage or graph-validation error.
+#include <cstdlib>
 #include <iostream>
 #include <map>
 
@@ -33,7 +34,11 @@ const char* kUsage =
 
 int main(int argc, char** argv) {
   using namespace ladderflow::cli;
-  keep_scan_memory();
+  if (!keep_scan_memory()) {
+    std::cerr << "ladderflow: LADDERFLOW_MALLOC must be 'system' (glibc's defaults) or unset, not '"
+              << std::getenv("LADDERFLOW_MALLOC") << "'\n";
+    return 2;
+  }
   const std::map<std::string, int (*)(const Args&)> commands{
       {"run", command_run},           {"validate", command_validate},
       {"plugins", command_plugins},   {"dot", command_dot},

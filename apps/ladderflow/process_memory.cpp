@@ -18,6 +18,7 @@ constexpr std::uintptr_t kHugePage = 2 * kMiB;
 const char* keep_scan_memory() {
   const char* choice = std::getenv("LADDERFLOW_MALLOC");
   if (choice && std::strcmp(choice, "system") == 0) return "system";
+  if (choice && *choice) return nullptr;
   // 32 MiB is the most glibc takes; every cloud of a scan is smaller.
   mallopt(M_MMAP_THRESHOLD, static_cast<int>(32 * kMiB));
   mallopt(M_TRIM_THRESHOLD, static_cast<int>(1024 * kMiB));

@@ -5,7 +5,8 @@
 // freed. On the bundled scan that is about 6,000 page faults, a quarter of
 // the process's wall time (docs/results.md, "The process's memory").
 //
-// LADDERFLOW_MALLOC=system in the environment leaves glibc's defaults.
+// LADDERFLOW_MALLOC=system in the environment leaves glibc's defaults;
+// unset or empty, the settings below.
 #pragma once
 
 namespace ladderflow::cli {
@@ -14,7 +15,9 @@ namespace ladderflow::cli {
 // grows in steps of 128 MiB of address space (untouched pages cost
 // nothing), and that range is handed to the kernel's transparent huge
 // pages where the system allows them on request (`madvise` mode).
-// Returns what was done, for --verbose notes and the tests.
+// Returns what was done ("system", "heap" or "heap, huge pages"), or null
+// when LADDERFLOW_MALLOC holds anything but "system" (a usage error: the
+// caller says so and exits 2).
 const char* keep_scan_memory();
 
 }  // namespace ladderflow::cli

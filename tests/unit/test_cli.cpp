@@ -158,3 +158,13 @@ TEST(Cli, TheProcessMemorySettingChangesNoResult) {
   const double dz = pose[2][3].get<double>() - truth[2][3].get<double>();
   EXPECT_LT(std::sqrt(dx * dx + dy * dy + dz * dz), 0.02);
 }
+
+// Any other value of LADDERFLOW_MALLOC is a usage error, named, before anything runs.
+TEST(Cli, AnUnknownLadderflowMallocIsAUsageError) {
+  const auto dir = ladderflow::test::temporary_dir("cli_memory_bad");
+  const auto r = ladderflow::test::run_cli_in(dir, "validate " + ladderflow::test::source_dir() + "/graphs/ladder.yaml",
+                                              "LADDERFLOW_MALLOC=glibc");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("LADDERFLOW_MALLOC must be 'system' (glibc's defaults) or unset, not 'glibc'"), std::string::npos)
+      << r.output;
+}
