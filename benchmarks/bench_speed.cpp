@@ -8,6 +8,7 @@
 #include <map>
 #include <string>
 
+#include "../plugins/common/sensor_view.hpp"
 #include "ladderflow/plugin_registry.hpp"
 #include "ladderflow/single_node.hpp"
 
@@ -78,6 +79,20 @@ void LargeClusters(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(run("filters.remove_large_clusters", p, {{"in", inputs().planes_out}}, "out"));
 }
 BENCHMARK(LargeClusters)->Unit(benchmark::kMillisecond);
+
+// The verification's view of the whole scan: a cone toward pattern 1's
+// ladder (what one check builds), and every return.
+void SensorViewBuild(benchmark::State& state) {
+  static const Value scan = run("io.read_cloud", params({{"path", std::string(LADDERFLOW_SOURCE_DIR "/data/scans/pattern1.pcd")}}), {}, "out");
+  const auto& points = scan.get<PointCloud>().points;
+  const Eigen::Vector3f centre = state.range(0) ? Eigen::Vector3f(4.3f, 0.f, 0.5f) : Eigen::Vector3f::Zero();
+  for (auto _ : state) {
+    const SensorView view(points, centre, 0.3);
+    benchmark::DoNotOptimize(&view);
+  }
+  state.counters["points_in"] = static_cast<double>(points.size());
+}
+BENCHMARK(SensorViewBuild)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -99,7 +99,7 @@ nodes:
     params: {skip_nan: true}
   - id: refine                   # a short view pins the lean poorly: under 5 deg it is taken as none, and under 2 deg by a wall (a fixed ladder)
     type: registration.icp_cloud
-    params: {distances_m: "${refine_distances_m}", iterations: 5, max_source_points: 1000, upright_short_views_deg: 5, rung_phase_search: true, wall_yaw: true, upright_by_a_wall_deg: 2}
+    params: {distances_m: "${refine_distances_m}", iterations: 5, max_source_points: 1000, upright_short_views_deg: 5, rung_phase_search: true, rung_phase_from: rungs, wall_yaw: true, upright_by_a_wall_deg: 2}
   - id: describe                 # rungs, pitch, width, lean, foot, face normal: for the climbing planner
     type: geometry.ladder_description
   - id: verify                   # a pose the rails' ends in view put whole rung pitches off is moved there and judged again

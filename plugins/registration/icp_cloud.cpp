@@ -81,6 +81,9 @@ class IcpCloud : public Node {
     c.boolean("rung_phase_search", false,
               "with no floor known, first slide the start along its rails (2 cm steps, within half a rung pitch) to where "
               "the most model points find the scene: ICP's correspondences are shorter than the gap between rungs");
+    c.string("rung_phase_from", std::string("model"),
+             "model or rungs: the share rung_phase_search maximises, of the whole visible model or of its points between "
+             "the rails (the rails fit at every phase, and how a sparse lidar's rings cross them can outweigh the rungs)");
     return c;
   }
 
@@ -96,6 +99,9 @@ class IcpCloud : public Node {
     upright_within_ = p.real("upright_short_views_deg") * M_PI / 180.0;
     short_view_ = p.real("short_view_m");
     rung_phase_ = p.boolean("rung_phase_search");
+    const std::string phase_by = p.string("rung_phase_from");
+    if (phase_by != "model" && phase_by != "rungs") throw std::invalid_argument("rung_phase_from must be model or rungs, not '" + phase_by + "'");
+    phase_by_rungs_ = phase_by == "rungs";
     level_rungs_ = p.boolean("level_rungs");
     wall_yaw_ = p.boolean("wall_yaw");
     upright_by_wall_ = p.real("upright_by_a_wall_deg") * M_PI / 180.0;
@@ -117,8 +123,8 @@ class IcpCloud : public Node {
     // The visible side for a pose, in the sensor frame, every k-th point: a
     // sampled mesh lists its points in random order, so a stride is a
     // uniform subset.
-    const auto source_at = [&](const Eigen::Matrix4d& T) {
-      const PosedPoints visible = visible_model_points(model, T, min_facing_cosine_);
+    const auto source_of = [&](const PointCloud& fitted, const Eigen::Matrix4d& T) {
+      const PosedPoints visible = visible_model_points(fitted, T, min_facing_cosine_);
       auto source = pcl::make_shared<pcl::PointCloud<pcl::PointNormal>>();
       const std::size_t stride =
           max_source_points_ > 0 ? std::max<std::size_t>(1, (visible.points.size() + max_source_points_ - 1) / max_source_points_) : 1;
@@ -130,12 +136,13 @@ class IcpCloud : public Node {
       }
       return source;
     };
+    const auto source_at = [&](const Eigen::Matrix4d& T) { return source_of(model, T); };
     // Share of the visible side with a scene point within `distance`,
     // counting only what the model does not hide itself: seen edge on, the
     // far rail and the rungs behind the near rail are in no scan, and
     // counting them would make every yaw look alike.
-    const auto inlier_share = [&](const Eigen::Matrix4d& T, double distance) {
-      const auto source = source_at(T);
+    const auto inlier_share_of = [&](const PointCloud& fitted, const Eigen::Matrix4d& T, double distance) {
+      const auto source = source_of(fitted, T);
       if (source->empty()) return 0.0;
       std::vector<Eigen::Vector3f> points;
       for (const auto& p : source->points) points.push_back(p.getVector3fMap());
@@ -148,9 +155,18 @@ class IcpCloud : public Node {
       for (float d : target_index->squared(seen)) inliers += d <= distance * distance;
       return static_cast<double>(inliers) / static_cast<double>(seen.size());
     };
+    const auto inlier_share = [&](const Eigen::Matrix4d& T, double distance) { return inlier_share_of(model, T, distance); };
     const double floor_z = context.has_input("floor_z") ? context.input<double>("floor_z") : std::nan("");
     Eigen::Matrix4d start = initial;
-    if (rung_phase_ && !std::isfinite(floor_z) && target->size() >= 10) start = in_rung_phase(initial, model, inlier_share, context);
+    if (rung_phase_ && !std::isfinite(floor_z) && target->size() >= 10) {
+      // The rails fit at every phase: judged on the rungs alone, the share
+      // is not swayed by how the scan's lines happen to cross the rails.
+      const PointCloud rungs = phase_by_rungs_ ? between_the_rails(model) : PointCloud();
+      const auto phase_share = [&](const Eigen::Matrix4d& T, double distance) {
+        return inlier_share_of(phase_by_rungs_ && rungs.size() >= 10 ? rungs : model, T, distance);
+      };
+      start = in_rung_phase(initial, model, phase_share, context);
+    }
     pose = start;
     if (target->size() >= 10) {
       for (double distance : distances_) {
@@ -215,6 +231,18 @@ class IcpCloud : public Node {
   static void stand_upright(Eigen::Matrix4d& pose, const Eigen::Vector3d& centre) {
     turn_about(pose, Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d(pose.block<3, 1>(0, 2)), Eigen::Vector3d::UnitZ()).toRotationMatrix(),
                centre);
+  }
+
+  // The model's points between its rails' inner faces (its rungs), with their normals.
+  static PointCloud between_the_rails(const PointCloud& model) {
+    const double inner = ladder_dimensions(model.points).inner;
+    PointCloud rungs;
+    for (std::size_t i = 0; i < model.size(); ++i)
+      if (std::abs(model.points[i].x()) < inner - 0.005) {
+        rungs.points.push_back(model.points[i]);
+        rungs.normals.push_back(model.normals[i]);
+      }
+    return rungs;
   }
 
   // See rung_phase_search. A hypothesis with no floor under it has its
@@ -362,7 +390,7 @@ class IcpCloud : public Node {
   bool keep_better_ = true, symmetric_ = false;
   float min_facing_cosine_ = 0.05f;
   double upright_within_ = 0, short_view_ = 1.2;
-  bool rung_phase_ = false, level_rungs_ = false, wall_yaw_ = false;
+  bool rung_phase_ = false, phase_by_rungs_ = false, level_rungs_ = false, wall_yaw_ = false;
   double upright_by_wall_ = 0;
 };
 

@@ -359,3 +359,29 @@ TEST(LadderAttitude, AGivenSensorHeightPutsAFixedLadderOnTheFloorOutOfView) {
   EXPECT_EQ(sure.origin["origin_from"], "floor") << sure.origin.dump();
   EXPECT_EQ(sure.gravity["floor_from"], "sensor_height") << sure.gravity.dump();
 }
+
+// A fixed ladder 5.3 m tall on a flat wall 0.95 m away, from a 32-ring
+// lidar with a 45 deg field of view: 0.9 m of it in view, the floor out
+// of view. With no floor known the fine fit first slides along the rails
+// into the rungs' phase; judged on the whole visible model, how the rings
+// crossed the rails put it 10 cm off the rungs and the holes filled
+// (refused, 1.0 m off). Judged on the rungs alone it is found, its rungs
+// where they are, and its origin along the rails said to be ambiguous.
+TEST(LadderAttitude, ATallFixedLadderSeenCloseFindsItsRungsPhase) {
+  const Outcome o = run_on_scene(
+      "name: phase\nseed: 815907\n"
+      "sensor: {type: spinning_lidar, height_m: 1.433, roll_deg: -0.666, pitch_deg: 0.736, yaw_deg: 178.281, "
+      "noise_sigma_m: 0.008, rings: 32, vertical_fov_deg: 45, columns: 1024}\n"
+      "room: {x_m: [-2.395, 1.981], y_m: [-2.798, 3.029], wall_height_m: 5.816}\n"
+      "objects:\n"
+      "  - {type: pipe, from_m: [0.786, 0.303, 2.03], to_m: [1.32, 2.187, 2.03], radius_m: 0.056}\n"
+      "  - {type: drum, center_m: [-0.239, 1.258], radius_m: 0.241, height_m: 0.864}\n"
+      "  - {type: pipe, from_m: [-0.999, -1.913, 0.743], to_m: [-2.128, -1.085, 0.743], radius_m: 0.078}\n"
+      "  - {type: drum, center_m: [0.793, 2.421], radius_m: 0.343, height_m: 0.938}\n"
+      "  - {type: drum, center_m: [-1.811, -2.466], radius_m: 0.342, height_m: 0.796}\n"
+      "ladders:\n  - {position_m: [-0.247, -0.915], mounting: fixed, wall: flat, standoff_m: 0.178, yaw_deg: -46.654, "
+      "wall_width_m: 2.763, model: {height_m: 5.316}}\n",
+      "phase");
+  expect_right_pose(o, "in the rungs' phase");
+  EXPECT_EQ(o.origin["along_rails"], "ambiguous") << o.origin.dump();
+}

@@ -294,6 +294,40 @@ TEST(IcpCloud, WithNoFloorTheRungPhaseSearchPutsTheRungsInPlace) {
   EXPECT_LT(height_error(true), 0.01);
 }
 
+// The same band seen as a sparse lidar sees it, in rows 4.5 cm apart: the
+// search judged on the rungs alone puts them in place too, and a way of
+// judging it other than the model's or the rungs' is an error.
+TEST(IcpCloud, TheRungPhaseSearchCanJudgeOnTheRungsAlone) {
+  const Model model = test::ladder_model(20000);
+  const Eigen::Matrix4d truth = test::facing_pose(1.0, 0.0, 90, -1.2);
+  const PointCloud band = test::visible_scan(model, truth, -0.4, 0.5, true);
+  PointCloud rows;
+  for (std::size_t i = 0; i < band.size(); ++i) {
+    const double ring = (band.points[i].z() + 1.2) / 0.045;
+    if (std::abs(ring - std::round(ring)) > 0.1) continue;
+    rows.points.push_back(band.points[i]);
+    rows.normals.push_back(band.normals[i]);
+  }
+  ASSERT_GT(rows.size(), 50u);
+  Eigen::Matrix4d start = truth;
+  start(2, 3) += 0.12;
+  const auto height_error = [&](const std::string& from) {
+    Params params;
+    params.set("rung_phase_search", true);
+    params.set("rung_phase_from", from);
+    const auto out = run("registration.icp_cloud", params,
+                         {{"model", Value::of(model.cloud)}, {"scene", Value::of(rows)}, {"initial", Value::of(Pose{start})}});
+    return std::abs(out.at("pose").get<Pose>().matrix(2, 3) - truth(2, 3));
+  };
+  EXPECT_LT(height_error("rungs"), 0.01);
+  try {
+    height_error("rails");
+    ADD_FAILURE() << "expected an error";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("rung_phase_from must be model or rungs, not 'rails'"), std::string::npos) << e.what();
+  }
+}
+
 // A sensor rolled 40 deg cuts a slanted 1.3 m band out of a fixed ladder: its
 // long axis is several degrees off the rails. With level_rungs the
 // hypothesis keeps the band's face but turns in it until the rungs are
