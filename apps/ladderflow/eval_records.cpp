@@ -167,6 +167,9 @@ nlohmann::json score_run(const EvalScene& scene, const ScanOutcome& outcome, std
   const bool found = json["found"].get<bool>();
   r["found"] = found;
   r["score"] = json["score"].is_number() ? json["score"] : nlohmann::json(nullptr);
+  // Why the graph found the ladder or not, when it says (graphs/ladder.yaml's verification does).
+  const nlohmann::json outputs = json.value("outputs", nlohmann::json::object());
+  if (outputs.is_object() && outputs.contains("reason") && outputs["reason"].is_string()) r["reason"] = outputs["reason"];
   double no_io = result.total_ms;
   nlohmann::json node_ms = nlohmann::json::object();
   std::map<std::string, double> per_node;

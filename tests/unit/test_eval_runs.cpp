@@ -81,6 +81,9 @@ TEST(EvalRuns, EachRunIsALineAndAFailedScanDoesNotStopTheRest) {
   EXPECT_EQ(lines[2]["status"], "failed");
   EXPECT_NE(lines[2]["error"].get<std::string>().find("pattern2.pcd"), std::string::npos);
   EXPECT_TRUE(lines[1]["success"].get<bool>());  // pattern1 still ran, after the failure's neighbour
+  // Each record says why, as the result does: found with its coverage, and no ladder in the empty room.
+  EXPECT_NE(lines[1]["reason"].get<std::string>().find("visible model points confirmed"), std::string::npos) << lines[1].dump();
+  EXPECT_FALSE(lines[0]["reason"].get<std::string>().empty()) << lines[0].dump();
   const auto summary = read_json(dir + "/e.json");
   EXPECT_EQ(summary["failed_runs"], 1);
   EXPECT_TRUE(summary["complete"].get<bool>());
