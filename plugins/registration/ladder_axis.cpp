@@ -16,7 +16,9 @@
 //     than its near rail; x is taken along the line of sight, the other rail
 //     hidden behind it, and a lean, when there is one, says which way the
 //     face looks. A thin upright post looks the same, so this is for scenes
-//     where verification can tell them apart, and off by default;
+//     where verification can tell them apart, and off by default. A rail
+//     lying in a face that made a hypothesis of its own (split from it, or
+//     seen beside it) is that face's, and none;
 //   - a short face (`min_face_height_m`): a fixed ladder seen from under a
 //     metre shows only the band of it the field of view leaves, too short
 //     for the above and often wider than tall. A flat, upright cluster as
@@ -329,12 +331,24 @@ class LadderAxis : public Node {
         consider("rail pair", x, up, axis_point, std::min(a.bottom, shift + b.bottom), std::max(a.top, shift + b.top), shape_score);
       }
 
+    // A face made a hypothesis (a whole ladder, a short face, a rail pair):
+    // a rail in it is that face's, not a ladder seen edge on.
+    const std::size_t faces_made = made_hypotheses.size();
+    const auto in_a_face = [&](const Eigen::Vector3d& p) {
+      for (std::size_t k = 0; k < faces_made; ++k) {
+        const Eigen::Matrix4d& T = made_hypotheses[k].T;
+        const Eigen::Vector3d q = T.topLeftCorner<3, 3>().transpose() * (p - T.topRightCorner<3, 1>());
+        if (std::abs(q.x()) < 0.5 * size.width + 0.05 && std::abs(q.y()) < size.depth + 0.1) return true;
+      }
+      return false;
+    };
     // One rail, edge on: the other is behind it, along the line of sight.
     if (single_rails_)
       for (std::size_t i = 0; i < rails.size(); ++i) {
         if (paired[i]) continue;
         const Upright& r = *rails[i];
         const Eigen::Vector3d centre = r.shape.centroid + 0.5 * (r.left + r.right) * r.across;
+        if (in_a_face(centre)) continue;
         Eigen::Vector3d x = centre - centre.dot(r.up) * r.up;
         if (x.norm() < 1e-6) continue;
         x.normalize();

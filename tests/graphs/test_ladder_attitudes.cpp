@@ -246,24 +246,21 @@ TEST(LadderAttitude, AFreeLadderThreeMetresFromASparseLidar) {
   expect_right_pose(o, "64 rings, 3 m");
 }
 
-// A fixed ladder on a tower's wall, from a 128-ring lidar pitched and
-// rolled 30 deg: the rough search's best hypothesis (pipes and a box's
-// edge in front of the wall) is not confirmed, and pass 3 finds the ladder
-// from the runner-up.
+// A fixed ladder on a flat wall 1 m away, from a 64-ring lidar pitched 30
+// deg down and rolled 12 deg: the rough search's best hypothesis (2.8 m
+// away) is not confirmed, and pass 3 finds the ladder from the runner-up.
 TEST(LadderAttitude, ALadderFoundFromTheRunnerUpHypothesis) {
   const Outcome o = run_on_scene(
-      "name: runner_up\nseed: 815771\n"
-      "sensor: {type: spinning_lidar, height_m: 1.086, roll_deg: -30.14, pitch_deg: 31.982, yaw_deg: -116.378, "
-      "noise_sigma_m: 0.009, rings: 128, vertical_fov_deg: 45, columns: 2048}\n"
-      "room: {shape: round, center_m: [0.207, -0.439], radius_m: 1.552, height_m: 5.887}\n"
+      "name: runner_up\nseed: 815860\n"
+      "sensor: {type: spinning_lidar, height_m: 0.519, roll_deg: -11.832, pitch_deg: -30.309, yaw_deg: 9.906, "
+      "noise_sigma_m: 0.013, rings: 64, vertical_fov_deg: 90, columns: 1024}\n"
+      "room: {x_m: [-2.836, 2.96], y_m: [-1.86, 2.52], wall_height_m: 5.728}\n"
       "objects:\n"
-      "  - {type: pipe, from_m: [1.127, -0.983, 0.815], to_m: [0.969, 0.205, 0.815], radius_m: 0.09}\n"
-      "  - {type: pipe, from_m: [1.886, -1.692, 1.988], to_m: [0.171, 0.44, 1.988], radius_m: 0.095}\n"
-      "  - {type: pipe, from_m: [-1.379, -2.231, 2.112], to_m: [0.614, -0.169, 2.112], radius_m: 0.096}\n"
-      "  - {type: pipe, from_m: [0.419, -1.069, 0.975], to_m: [1.634, 0.996, 0.975], radius_m: 0.076}\n"
-      "  - {type: box, center_m: [1.245, -0.353, 0.196], size_m: [0.568, 0.534, 0.391], yaw_deg: 32.232}\n"
-      "  - {type: box, center_m: [0.296, -1.254, 0.38], size_m: [0.821, 0.475, 0.761], yaw_deg: 46.85}\n"
-      "ladders:\n  - {position_m: [-0.639, 0.554], mounting: fixed, wall: round, standoff_m: 0.199, model: {height_m: 4.887}}\n",
+      "  - {type: drum, center_m: [-1.452, 2.1], radius_m: 0.259, height_m: 0.679}\n"
+      "  - {type: pipe, from_m: [-1.127, 0.016, 2.168], to_m: [0.141, 2.426, 2.168], radius_m: 0.072}\n"
+      "  - {type: pipe, from_m: [1.95, -0.964, 2.12], to_m: [2.226, 0.62, 2.12], radius_m: 0.057}\n"
+      "ladders:\n  - {position_m: [-0.992, 0.103], mounting: fixed, wall: flat, standoff_m: 0.173, yaw_deg: -127.569, "
+      "wall_width_m: 3.79, model: {height_m: 5.228}}\n",
       "runner_up");
   expect_right_pose(o, "runner-up");
   EXPECT_EQ(o.passes, 3u) << "found before the runner-up was tried: the test no longer shows it";

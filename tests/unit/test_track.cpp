@@ -5,6 +5,8 @@
 // checked against the simulator's truth.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -146,42 +148,74 @@ TEST(Tracking, TheTrackCommandWritesALinePerScanAsItGoes) {
   EXPECT_NE(r.output.find(empty + ": no .pcd or .ply scans in this folder"), std::string::npos) << r.output;
 }
 
+namespace {
+
 // A fixed ladder on a flat wall 17 cm behind its face, from a 128-ring
 // lidar walking toward it from 4.4 m, swaying 3 deg: the sensor moves under
-// 10 cm between scans. A first ICP step reaching 25 cm took the wall in,
-// and turned the tracked ladder 24 to 28 deg off (10 cm), confirmed on its
-// rails, in 9 of the first 15 scans; reaching 12 cm, under a bracket's
-// standoff, every tracked scan stays right.
+// 10 cm between scans. Simulated once for the tests below.
+std::string wall_walk() {
+  static const std::string dir = [] {
+    // ctest runs each case in a process of its own, at once: a folder each.
+    const std::string d = ladderflow::test::temporary_dir("track_wall_" + std::to_string(::getpid()));
+    std::ofstream(d + "/wall.yaml")
+        << "name: wall\nseed: 87109\n"
+           "sensor: {type: spinning_lidar, height_m: 0.493, roll_deg: -0.834, pitch_deg: 0.513, yaw_deg: 15.124, "
+           "noise_sigma_m: 0.006, rings: 128, vertical_fov_deg: 45, columns: 1024}\n"
+           "room: {x_m: [-2.579, 6.889], y_m: [-2.005, 3.384], wall_height_m: 4.172}\n"
+           "objects:\n"
+           "  - {type: box, center_m: [2.264, -0.609, 0.171], size_m: [0.748, 0.876, 0.341], yaw_deg: 27.94}\n"
+           "  - {type: drum, center_m: [2.413, -0.596], radius_m: 0.264, height_m: 0.991}\n"
+           "  - {type: drum, center_m: [3.016, -0.514], radius_m: 0.34, height_m: 0.607}\n"
+           "  - {type: box, center_m: [5.14, 2.744, 0.357], size_m: [0.777, 0.756, 0.715], yaw_deg: 5.093}\n"
+           "  - {type: drum, center_m: [2.381, -1.044], radius_m: 0.318, height_m: 0.852}\n"
+           "  - {type: drum, center_m: [1.582, 2.943], radius_m: 0.333, height_m: 0.817}\n"
+           "ladders:\n  - {position_m: [4.322, 0.667], mounting: fixed, wall: flat, standoff_m: 0.169, yaw_deg: 52.17, "
+           "wall_width_m: 2.312, model: {height_m: 3.672}}\n"
+           "sequence: {rate_hz: 10, frames: 40, walk: {end_m: [3.202, 0.863]}, turn: {end_yaw_deg: -2.439}, "
+           "sway: {pitch_deg: 2.783, pitch_hz: 1.841, roll_deg: 2.831, roll_hz: 0.92, bob_m: 0.031, bob_hz: 1.841}}\n";
+    const auto r = run_cli("simulate " + d + "/wall.yaml --out " + d);
+    EXPECT_EQ(r.status, 0) << r.output;
+    return d;
+  }();
+  return dir;
+}
+
+std::string wall_frame(int k) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "/wall_f%03d", k);
+  return wall_walk() + name;
+}
+
+}  // namespace
+
+// A first ICP step reaching 25 cm took the wall in, and turned the tracked
+// ladder 24 to 28 deg off (10 cm), confirmed on its rails, in 9 of the
+// first 15 scans; reaching 12 cm, under a bracket's standoff, every
+// tracked scan stays right.
 TEST(Tracking, AFixedLadderIsNotTurnedOntoItsWall) {
-  const std::string dir = ladderflow::test::temporary_dir("track_wall");
-  std::ofstream(dir + "/wall.yaml")
-      << "name: wall\nseed: 87109\n"
-         "sensor: {type: spinning_lidar, height_m: 0.493, roll_deg: -0.834, pitch_deg: 0.513, yaw_deg: 15.124, "
-         "noise_sigma_m: 0.006, rings: 128, vertical_fov_deg: 45, columns: 1024}\n"
-         "room: {x_m: [-2.579, 6.889], y_m: [-2.005, 3.384], wall_height_m: 4.172}\n"
-         "objects:\n"
-         "  - {type: box, center_m: [2.264, -0.609, 0.171], size_m: [0.748, 0.876, 0.341], yaw_deg: 27.94}\n"
-         "  - {type: drum, center_m: [2.413, -0.596], radius_m: 0.264, height_m: 0.991}\n"
-         "  - {type: drum, center_m: [3.016, -0.514], radius_m: 0.34, height_m: 0.607}\n"
-         "  - {type: box, center_m: [5.14, 2.744, 0.357], size_m: [0.777, 0.756, 0.715], yaw_deg: 5.093}\n"
-         "  - {type: drum, center_m: [2.381, -1.044], radius_m: 0.318, height_m: 0.852}\n"
-         "  - {type: drum, center_m: [1.582, 2.943], radius_m: 0.333, height_m: 0.817}\n"
-         "ladders:\n  - {position_m: [4.322, 0.667], mounting: fixed, wall: flat, standoff_m: 0.169, yaw_deg: 52.17, "
-         "wall_width_m: 2.312, model: {height_m: 3.672}}\n"
-         "sequence: {rate_hz: 10, frames: 40, walk: {end_m: [3.202, 0.863]}, turn: {end_yaw_deg: -2.439}, "
-         "sway: {pitch_deg: 2.783, pitch_hz: 1.841, roll_deg: 2.831, roll_hz: 0.92, bob_m: 0.031, bob_hz: 1.841}}\n";
-  const auto r = run_cli("simulate " + dir + "/wall.yaml --out " + dir);
-  ASSERT_EQ(r.status, 0) << r.output;
   Session session(ladder_graph(), {}, {{}, 1, {}});
   int tracked = 0;
   for (int k = 0; k < 15; ++k) {
-    char name[32];
-    std::snprintf(name, sizeof(name), "/wall_f%03d", k);
-    const ScanOutcome outcome = session.track({{"scene", dir + name + ".pcd"}, {"model", dir + "/wall.model.stl"}});
+    const std::string frame = wall_frame(k);
+    const ScanOutcome outcome = session.track({{"scene", frame + ".pcd"}, {"model", wall_walk() + "/wall.model.stl"}});
     ASSERT_TRUE(outcome.json["found"].get<bool>()) << "frame " << k << ": " << outcome.json["outputs"]["reason"];
-    const auto error = error_against_truth(outcome.json, dir + name + ".truth.json");
+    const auto error = error_against_truth(outcome.json, frame + ".truth.json");
     EXPECT_TRUE(eval::is_success(error)) << "frame " << k << ": " << error.position_m << " m, " << error.rotation_deg << " deg";
     tracked += outcome.json["track"]["confirmed"].get<bool>();
   }
   EXPECT_GE(tracked, 10);
+}
+
+// Detected from scratch, scan 10 of that walk shows the ladder's face (a
+// whole-ladder hypothesis) and, split from it, one rail. Read as a ladder
+// seen edge on, the rail put the face 45 deg off the real one, which ICP
+// left 27 deg off with one rail on the wall, confirmed at 80%. A rail in a
+// face that made a hypothesis is that face's.
+TEST(Tracking, ARailInAFaceIsNotALadderSeenEdgeOn) {
+  Session session(ladder_graph(), {}, {{}, 1, {}});
+  const std::string frame = wall_frame(10);
+  const ScanOutcome outcome = session.run({{"scene", frame + ".pcd"}, {"model", wall_walk() + "/wall.model.stl"}});
+  ASSERT_TRUE(outcome.json["found"].get<bool>()) << outcome.json["outputs"]["reason"];
+  const auto error = error_against_truth(outcome.json, frame + ".truth.json");
+  EXPECT_TRUE(eval::is_success(error)) << error.position_m << " m, " << error.rotation_deg << " deg";
 }
