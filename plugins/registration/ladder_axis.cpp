@@ -62,6 +62,7 @@
 #include "../common/points_within.hpp"
 #include "../common/rotation.hpp"
 #include "../common/visible_model.hpp"
+#include "ladder_hypotheses.hpp"
 #include "ladder_shapes.hpp"
 #include "ladderflow/plugin.hpp"
 
@@ -260,11 +261,6 @@ class LadderAxis : public Node {
       return static_cast<double>(hits) / static_cast<double>(sample.size());
     };
 
-    struct Hypothesis {
-      Eigen::Matrix4d T;
-      double score;
-      const char* kind;
-    };
     std::vector<Hypothesis> made_hypotheses;
     // `axis_point` is on the ladder's middle line; the points seen reach
     // from `low` to `high` along `up` from it.
@@ -334,21 +330,13 @@ class LadderAxis : public Node {
     // A face made a hypothesis (a whole ladder, a short face, a rail pair):
     // a rail in it is that face's, not a ladder seen edge on.
     const std::size_t faces_made = made_hypotheses.size();
-    const auto in_a_face = [&](const Eigen::Vector3d& p) {
-      for (std::size_t k = 0; k < faces_made; ++k) {
-        const Eigen::Matrix4d& T = made_hypotheses[k].T;
-        const Eigen::Vector3d q = T.topLeftCorner<3, 3>().transpose() * (p - T.topRightCorner<3, 1>());
-        if (std::abs(q.x()) < 0.5 * size.width + 0.05 && std::abs(q.y()) < size.depth + 0.1) return true;
-      }
-      return false;
-    };
     // One rail, edge on: the other is behind it, along the line of sight.
     if (single_rails_)
       for (std::size_t i = 0; i < rails.size(); ++i) {
         if (paired[i]) continue;
         const Upright& r = *rails[i];
         const Eigen::Vector3d centre = r.shape.centroid + 0.5 * (r.left + r.right) * r.across;
-        if (in_a_face(centre)) continue;
+        if (lies_in_a_face(made_hypotheses, faces_made, centre, size.width, size.depth)) continue;
         Eigen::Vector3d x = centre - centre.dot(r.up) * r.up;
         if (x.norm() < 1e-6) continue;
         x.normalize();
@@ -363,22 +351,7 @@ class LadderAxis : public Node {
         consider("lone rail", x, r.up, axis_point, r.bottom, r.top, 0.3 * height_score(r.height()));
       }
 
-    // The first of equal scores wins, as the hypotheses were made in a fixed order.
-    const Hypothesis* best = nullptr;
-    for (const auto& h : made_hypotheses)
-      if (h.score > 0 && (!best || h.score > best->score)) best = &h;
-    const Hypothesis* runner_up = nullptr;
-    if (best) {
-      const double mid = 0.5 * size.height;
-      const Eigen::Vector3d best_mid = best->T.block<3, 1>(0, 3) + mid * best->T.block<3, 1>(0, 2);
-      for (const auto& h : made_hypotheses) {
-        if (&h == best || h.score <= 0 || (runner_up && h.score <= runner_up->score)) continue;
-        const Eigen::Vector3d h_mid = h.T.block<3, 1>(0, 3) + mid * h.T.block<3, 1>(0, 2);
-        const Eigen::Matrix3d turn = best->T.block<3, 3>(0, 0).transpose() * h.T.block<3, 3>(0, 0);
-        const double angle = std::acos(std::clamp(0.5 * (turn.trace() - 1.0), -1.0, 1.0));
-        if ((h_mid - best_mid).norm() >= runner_up_apart_m_ || angle >= runner_up_apart_) runner_up = &h;
-      }
-    }
+    const auto [best, runner_up] = choose_hypotheses(made_hypotheses, 0.5 * size.height, runner_up_apart_m_, runner_up_apart_);
     char line[200];
     std::snprintf(line, sizeof(line), "%lld hypotheses from %zu upright cluster(s); best: %s, score %.2f; runner-up: %s, score %.2f",
                   static_cast<long long>(made_hypotheses.size()), uprights.size(), best ? best->kind : "none", best ? best->score : 0.0,

@@ -32,13 +32,12 @@
 
 #include "../common/depth_buffer.hpp"
 #include "../common/ladder_dimensions.hpp"
-#include "../common/nearest_distances.hpp"
 #include "../common/parallel.hpp"
-#include "../common/pcl_conversions.hpp"
 #include "../common/points_within.hpp"
 #include "../common/sensor_view.hpp"
 #include "../common/visible_model.hpp"
 #include "along_rails.hpp"
+#include "model_samples.hpp"
 #include "view_cones.hpp"
 #include "ladderflow/plugin.hpp"
 
@@ -132,6 +131,7 @@ class ModelCoverage : public Node {
     min_visible_ = static_cast<std::size_t>(p.integer("min_visible"));
     max_range_ = p.real("max_range_m");
     hole_grid_ = p.real("hole_grid_m");
+    samples_.set_step(hole_grid_);
     max_hole_occupancy_ = p.real("max_hole_occupancy");
     min_hole_samples_ = static_cast<std::size_t>(p.integer("min_hole_samples"));
     margin_ = p.real("occlusion_margin_m");
@@ -251,11 +251,11 @@ class ModelCoverage : public Node {
     double widest = inlier_;
     for (const auto& p : model.points)
       widest = std::max(widest, inlier_at((pose * p.cast<double>().homogeneous()).head<3>().cast<float>()));
-    const std::vector<Eigen::Vector3f> holes = hole_samples(context.input_value("model"), widest);
+    const std::vector<Eigen::Vector3f> holes = samples_.holes(context.input_value("model"), widest);
     const PointsWithin nearest(scene, widest, search_);
     // The rails' face toward the sensor: samples inside a rail would be hidden by its own front.
     const Eigen::Vector3d to_sensor = -(pose.topLeftCorner<3, 3>().transpose() * pose.topRightCorner<3, 1>());
-    const std::vector<Eigen::Vector3f> ends = end_samples(dims, to_sensor.y() >= 0 ? dims.front_y : dims.back_y);
+    const std::vector<Eigen::Vector3f> ends = samples_.ends(dims, to_sensor.y() >= 0 ? dims.front_y : dims.back_y);
 
     const Sight sight{view.get(), to_sensor_frame};
     const Judgement j = judge(model, pose, nearest, sight, holes, ends);
@@ -383,7 +383,7 @@ class ModelCoverage : public Node {
     j.holes = open.size();
     j.holes_filled = filled(nearest, open);
     // Past the rails' ends: the real rail seen there says the model ends short.
-    // (end_samples lists them below the feet and above the tops in turn.)
+    // (ModelSamples::ends lists them below the feet and above the tops in turn.)
     std::vector<Eigen::Vector3f> below, above;
     for (std::size_t k = 0; k < ends.size(); ++k) {
       const Eigen::Vector3f p = posed(ends[k]);
@@ -404,48 +404,6 @@ class ModelCoverage : public Node {
     return nearest.count(points, [&](const Eigen::Vector3f& p) { return inlier_at(p); });
   }
 
-  // Grid points on the model's plane y = 0, inside its x-z extent, farther
-  // than two grid steps (and than the inlier distance, plus a centimetre)
-  // from every model point.
-  std::vector<Eigen::Vector3f> hole_samples(const Value& model_value, double widest) {
-    // The grid and its distances to the model depend on the model alone:
-    // worked out once for the model a session reads once.
-    if (model_value != hole_model_) {
-      const PointCloud& model = model_value.get<PointCloud>();
-      hole_grid_points_.clear();
-      hole_grid_squared_.clear();
-      hole_model_ = model_value;
-      if (model.size() == 0) return {};
-      Eigen::Vector3f lo = model.points[0], hi = model.points[0];
-      for (const auto& p : model.points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-      const NearestDistances<pcl::PointXYZ> nearest(pcl_bridge::to_pcl(model));
-      const float step = static_cast<float>(hole_grid_);
-      for (float x = lo.x() + step; x < hi.x() - step; x += step)
-        for (float z = lo.z() + step; z < hi.z() - step; z += step) hole_grid_points_.emplace_back(x, 0.f, z);
-      hole_grid_squared_ = nearest.squared_at(hole_grid_points_);
-    }
-    const float clearance = std::max(2 * static_cast<float>(hole_grid_), static_cast<float>(widest + 0.01));
-    std::vector<Eigen::Vector3f> samples;
-    for (std::size_t k = 0; k < hole_grid_points_.size(); ++k)
-      if (hole_grid_squared_[k] > clearance * clearance) samples.push_back(hole_grid_points_[k]);
-    return samples;
-  }
-
-
-  // On both rails, on the face at `y`, from 8 cm (clear of the floor's returns) to one rung pitch past each end;
-  // one below the feet, then one above the tops.
-  std::vector<Eigen::Vector3f> end_samples(const LadderDimensions& d, double y) const {
-    std::vector<Eigen::Vector3f> samples;
-    if (d.pitch <= 0) return samples;
-    const float step = static_cast<float>(hole_grid_);
-    for (float side : {-1.f, 1.f})
-      for (float dz = 0.08f; dz <= d.pitch; dz += step) {
-        samples.emplace_back(side * static_cast<float>(d.rail_x), static_cast<float>(y), static_cast<float>(d.bottom_z) - dz);
-        samples.emplace_back(side * static_cast<float>(d.rail_x), static_cast<float>(y), static_cast<float>(d.top_z) + dz);
-      }
-    return samples;
-  }
-
   double min_coverage_without_holes_ = 0.62, max_hidden_share_ = 0.5, coverage_sigmas_ = 0;
   double min_coverage_partial_ = 0, partial_view_share_ = 0.5;
   bool exact_window_ = true;
@@ -456,10 +414,7 @@ class ModelCoverage : public Node {
   double lowest_margin_ = 0.1;
   bool shift_check_ = true;
   PointsWithin::Search search_ = PointsWithin::Search::grid;
-  // The last model's hole grid (hole_samples), kept while it is the same payload.
-  Value hole_model_;
-  std::vector<Eigen::Vector3f> hole_grid_points_;
-  std::vector<float> hole_grid_squared_;
+  ModelSamples samples_;
 };
 
 }  // namespace
