@@ -170,6 +170,9 @@ edges:
   - hypotheses.has_runner_up -> next.has_runner_up
   - {from: next.next, to: roi.pose, feedback: true, initial: null, next_scan_if: verify.found}
   - {from: next.next, to: start.preferred, feedback: true, initial: null, next_scan_if: verify.found}
+  # tracking: the next scan follows this one's floor instead of searching its planes for it
+  - {from: level.level_from_sensor, to: level.prior_level, feedback: true, initial: null, next_scan_if: verify.found, scans_only: true}
+  - {from: level.floor_z_m, to: level.prior_floor_z, feedback: true, initial: null, next_scan_if: verify.found, scans_only: true}
 
 # A scan with a prior from the last one: one fine pass at the prior, and
 # the global search (the crop, the 3 cm voxels, the planes, the candidate

@@ -124,9 +124,9 @@ void Executor::run_node(std::size_t index, int pass, PassResult& result, const P
     const std::map<std::string, Value>* source = nullptr;
     if (!edge.feedback) {
       source = &result.outputs[edge.from_node];
-    } else if (previous) {
+    } else if (previous && !edge.scans_only) {
       source = &previous->outputs[edge.from_node];
-    } else {
+    } else {  // the first pass, or an edge that carries values between scans only
       auto first = options.first_pass_values.find(e);
       value = first != options.first_pass_values.end() ? first->second : edge.initial;
     }

@@ -279,8 +279,13 @@ class Parser {
             edge.initial = raw(field.second);
           } else if (key == "next_scan_if") {
             edge.next_scan_if = port_ref(scalar(field.second, "next_scan_if"), field.second, "edge condition");
+          } else if (key == "scans_only") {
+            const std::string flag = scalar(field.second, "scans_only");
+            if (flag != "true" && flag != "false") fail(field.second, "'scans_only' must be true or false");
+            edge.scans_only = flag == "true";
           } else {
-            fail(field.first, "unknown key '" + key + "' in an edge (expected from, to, feedback, initial, next_scan_if)");
+            fail(field.first,
+                 "unknown key '" + key + "' in an edge (expected from, to, feedback, initial, next_scan_if, scans_only)");
           }
         }
         if (!has_from || !has_to) {
@@ -294,6 +299,8 @@ class Parser {
           fail(item, "'initial' is only for feedback edges (add 'feedback: true')");
         if (!edge.feedback && edge.next_scan_if)
           fail(item, "'next_scan_if' is only for feedback edges (add 'feedback: true' and 'initial:')");
+        if (edge.scans_only && !edge.next_scan_if)
+          fail(item, "'scans_only' is for an edge carried to the next scan (add 'next_scan_if: node.port')");
       } else {
         fail(item, "an edge is 'node.port -> node.port' or {from, to}");
         continue;

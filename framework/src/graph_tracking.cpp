@@ -48,6 +48,7 @@ void validate_tracking(const GraphDef& definition, ValidatedGraph& graph, std::v
           connection.to_port != edge.to.port)
         continue;
       connection.next_scan = true;
+      connection.scans_only = edge.scans_only;
       connection.condition_node = node;
       connection.condition_port = port->name;
     }

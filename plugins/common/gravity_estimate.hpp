@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -242,6 +243,42 @@ inline GravityEstimate estimate_gravity(const std::vector<Eigen::Vector3f>& poin
   out.up = up;
   out.source = "walls";
   out.confidence = 0.5 * std::min(1.0, wall_area / 4.0) * std::min(1.0, lambda[1] / lambda[2] / 0.3);
+  return out;
+}
+
+// The floor followed from the last scan's: the plane `prior_height_m`
+// under the sensor along `prior_up` (the last scan's level frame, in this
+// scan's sensor frame, which moved a little since), refitted on this
+// scan's returns within 15 and then 8 cm of it (a sample of them), then
+// on every return within 5 and 3 cm, as the estimate from scratch ends.
+// Nothing when too few returns lie near it, when it turned more than
+// `max_turn_rad` from the prior, or when returns lie under it (not a
+// floor): the scan is then estimated from scratch.
+inline std::optional<GravityEstimate> follow_floor(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3d& prior_up,
+                                                   double prior_height_m, const GravityOptions& o,
+                                                   double max_turn_rad = 6 * M_PI / 180) {
+  using namespace gravity_detail;
+  if (!(prior_height_m > 0.1) || !prior_up.allFinite() || prior_up.norm() < 0.5) return std::nullopt;
+  const std::size_t stride = std::max<std::size_t>(1, points.size() / std::max<std::size_t>(1, o.max_sample));
+  std::vector<Eigen::Vector3f> sample;
+  sample.reserve(points.size() / stride + 1);
+  for (std::size_t i = 0; i < points.size(); i += stride) sample.push_back(points[i]);
+  const Plane prior{prior_up.normalized(), prior_height_m, 0};
+  const Plane near = refit(sample, refit(sample, prior, 0.15), 0.08);
+  std::size_t on_it = 0;
+  for (const auto& p : sample) on_it += std::abs(near.normal.dot(p.cast<double>()) + near.offset) <= 0.05;
+  if (on_it < std::max<std::size_t>(200, sample.size() / 50)) return std::nullopt;
+  Plane floor = refit(points, near, 0.05);
+  floor = refit(points, floor, 0.03);
+  if (angle(floor.normal, prior.normal) > max_turn_rad || !(floor.offset > 0.1)) return std::nullopt;
+  GravityEstimate out;
+  out.under_floor = returns_under(points, floor.normal, floor.offset, o.under_floor_m);
+  if (!could_be_floor(out.under_floor, points.size())) return std::nullopt;
+  out.up = floor.normal;
+  out.source = "floor";
+  out.floor_height_m = floor.offset;
+  out.floor_area_m2 = std::nan("");  // not measured: the plane was followed, not searched for
+  out.confidence = 1;
   return out;
 }
 

@@ -17,7 +17,11 @@
 // `sensor_height` given (a robot's TF tree has the sensor's height above
 // the floor it stands on), the floor is that far under the sensor when the
 // scan shows none. `lowest_z_m` is as low as the scan's returns reach: the
-// floor is no higher.
+// floor is no higher. Tracking a sequence, the last scan's level frame and
+// floor (`prior_level`, `prior_floor_z`, carried by edges across scans)
+// let `auto` follow the floor from where it was, refitted on the returns
+// near it, instead of searching the scan's planes; where nothing like it
+// is in view any more, the scan is estimated from scratch.
 //
 //   - id: level
 //     type: geometry.gravity_frame
@@ -60,6 +64,9 @@ class GravityFrame : public Node {
   static Contract contract() {
     Contract c("geometry.gravity_frame", "Turns a scan into a level frame: gravity given, or estimated from the floor and walls.");
     c.input("in", PortType::Cloud, "the scan, sensor frame");
+    c.optional_input("prior_level", PortType::Pose,
+                     "auto, tracking: the last scan's level_from_sensor; with prior_floor_z, the floor is followed from it");
+    c.optional_input("prior_floor_z", PortType::Scalar, "auto, tracking: the last scan's floor_z_m (NaN: no floor to follow)");
     c.output("out", PortType::Cloud, "the scan in the level frame (sensor at the origin, z against gravity)");
     c.output("level_from_sensor", PortType::Pose, "T_level_sensor (a rotation)");
     c.output("sensor_from_level", PortType::Pose, "T_sensor_level, to bring level-frame poses back to the sensor frame");
@@ -126,8 +133,18 @@ class GravityFrame : public Node {
       }
       if (source == "given") estimate.confidence = 1;
     } else {
-      estimate = estimate_gravity(cloud.points, Eigen::Vector3d::UnitZ(), options_);
-      source = estimate.source;
+      std::optional<GravityEstimate> followed;
+      if (context.has_input("prior_level") && context.has_input("prior_floor_z")) {
+        const Eigen::Vector3d prior_up = context.input<Pose>("prior_level").matrix.block<1, 3>(2, 0).transpose();
+        followed = follow_floor(cloud.points, prior_up, -context.input<double>("prior_floor_z"), options_);
+      }
+      if (followed) {
+        estimate = *followed;
+        source = "floor, followed from the last scan";
+      } else {
+        estimate = estimate_gravity(cloud.points, Eigen::Vector3d::UnitZ(), options_);
+        source = estimate.source;
+      }
     }
     const Eigen::Matrix3d R = level_from_sensor(estimate.up);
     Pose level, sensor;
@@ -151,10 +168,11 @@ class GravityFrame : public Node {
     std::ostringstream json;
     json << "{\"source\": \"" << source << "\", \"direction_sensor\": " << vec(-estimate.up) << ", \"tilt_deg\": " << tilt
          << ", \"confidence\": " << estimate.confidence << ", \"planes\": " << estimate.planes;
+    if (estimate.source == "floor" && std::isfinite(estimate.floor_area_m2)) json << ", \"floor_area_m2\": " << estimate.floor_area_m2;
     if (estimate.source == "floor" && std::isfinite(estimate.floor_height_m))
-      json << ", \"floor_area_m2\": " << estimate.floor_area_m2 << ", \"sensor_above_floor_m\": " << estimate.floor_height_m;
+      json << ", \"sensor_above_floor_m\": " << estimate.floor_height_m;
     else if (estimate.source == "floor")
-      json << ", \"floor_area_m2\": " << estimate.floor_area_m2 << ", \"returns_under_plane\": " << estimate.under_floor;
+      json << ", \"returns_under_plane\": " << estimate.under_floor;
     if (estimate.source == "floor" && !std::isfinite(estimate.floor_height_m))
       context.note(std::to_string(estimate.under_floor) + " returns lie under the level plane: it is not the floor (floor height unknown)");
     // The floor seen wins over the one given: it is where this ladder stands.

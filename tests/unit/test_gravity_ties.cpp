@@ -63,3 +63,37 @@ TEST(GravityFrame, TheTieBreakLeavesAClearFloorAlone) {
                               R * -Eigen::Vector3d::UnitZ()),
             0.5);
 }
+
+// Tracking: the last scan's level frame and floor, the sensor swayed 3 deg
+// since, are followed to this scan's floor; with no floor to follow, or a
+// prior turned farther than a sensor turns between scans, the scan's planes
+// are searched from scratch, and a wall near the prior's floor is not taken.
+TEST(GravityFrame, TheLastScansFloorIsFollowed) {
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(20 * M_PI / 180, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const Eigen::Vector3d truth = R * -Eigen::Vector3d::UnitZ();
+  const PointCloud scan = tilted_box_room(R);
+  const auto last_at = [&](double sway_deg) {
+    const Eigen::Matrix3d swayed = Eigen::AngleAxisd(sway_deg * M_PI / 180, Eigen::Vector3d::UnitY()).toRotationMatrix() * R;
+    return run_single_node(test::registry(), "geometry.gravity_frame", Params(), {{"in", Value::of(tilted_box_room(swayed))}});
+  };
+  const auto with_prior = [&](const Value& level, const Value& floor_z) {
+    return run_single_node(test::registry(), "geometry.gravity_frame", Params(),
+                           {{"in", Value::of(scan)}, {"prior_level", level}, {"prior_floor_z", floor_z}});
+  };
+  const auto source = [](const std::map<std::string, Value>& out) {
+    return nlohmann::json::parse(out.at("json").get<std::string>())["source"].get<std::string>();
+  };
+  const auto last = last_at(3.0);
+  const auto followed = with_prior(last.at("level_from_sensor"), last.at("floor_z_m"));
+  EXPECT_EQ(source(followed), "floor, followed from the last scan");
+  EXPECT_LT(gravity_error_deg(followed, truth), 0.05);
+  EXPECT_NEAR(followed.at("floor_z_m").get<double>(), -1.2, 0.005);
+
+  const auto no_floor = with_prior(last.at("level_from_sensor"), Value::of(std::nan("")));
+  EXPECT_EQ(source(no_floor), "floor");
+  EXPECT_LT(gravity_error_deg(no_floor, truth), 0.05);
+  const auto far = last_at(40.0);
+  const auto searched = with_prior(far.at("level_from_sensor"), far.at("floor_z_m"));
+  EXPECT_EQ(source(searched), "floor");
+  EXPECT_LT(gravity_error_deg(searched, truth), 0.05);
+}

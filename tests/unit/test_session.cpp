@@ -151,6 +151,33 @@ outputs:
   EXPECT_TRUE(result.passes[0].runs[1].skipped);
 }
 
+// An edge carried between scans only (`scans_only`): every pass of the
+// scan gets its first-pass value, the last scan's, where a feedback edge
+// would give the pass before's.
+TEST(ExecutorAcrossRuns, AnEdgeCarriedBetweenScansOnlyGivesEveryPassTheFirstPassValue) {
+  const ValidatedGraph graph = graph_from_yaml(R"(passes: 3
+nodes:
+  - id: acc
+    type: testing.accumulate
+    params: {start: 10, step: 5}
+edges:
+  - {from: acc.out, to: acc.previous, feedback: true, initial: null, next_scan_if: acc.reached, scans_only: true}
+outputs:
+  value: acc.out
+)");
+  ASSERT_TRUE(graph.edges[0].scans_only);
+  Executor executor(graph);
+  RunOptions options;
+  options.threads = 1;
+  options.first_pass_values[0] = Value::of(100.0);
+  const RunResult result = executor.run(options);
+  ASSERT_EQ(result.passes.size(), 3u);
+  for (int pass = 1; pass <= 3; ++pass) EXPECT_DOUBLE_EQ(result.output(graph, "value", pass).get<double>(), 105.0) << pass;
+  // No value from the last scan: every pass gets `initial` (none: `start`), as the first does.
+  const RunResult fresh = executor.run(RunOptions{});
+  for (int pass = 1; pass <= 3; ++pass) EXPECT_DOUBLE_EQ(fresh.output(graph, "value", pass).get<double>(), 10.0) << pass;
+}
+
 TEST(Session, AnInMemoryScanGivesTheResultOfItsFile) {
   const std::string scans = ladderflow::test::source_dir() + "/data/scans/";
   Session session(ladderflow::test::source_dir() + "/graphs/ladder.yaml", {}, {{}, 1, {}});

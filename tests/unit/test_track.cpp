@@ -83,9 +83,12 @@ TEST(Tracking, ConfirmedPriorsSkipTheGlobalSearchAndStayRight) {
     if (k > 0) {
       EXPECT_EQ(outcome.result.passes.size(), 1u);
       EXPECT_TRUE(outcome.result.passes[0].runs[hypotheses].skipped);
+      // The level frame follows the last scan's floor.
+      EXPECT_EQ(outcome.json["gravity"]["source"], "floor, followed from the last scan") << outcome.json["gravity"].dump();
     } else {
       EXPECT_EQ(outcome.result.passes.size(), 2u);
       EXPECT_FALSE(outcome.result.passes[0].runs[hypotheses].skipped);
+      EXPECT_EQ(outcome.json["gravity"]["source"], "floor") << outcome.json["gravity"].dump();
     }
   }
 }

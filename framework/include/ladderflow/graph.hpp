@@ -62,6 +62,9 @@ struct EdgeDef {
   // scan, the source's value is this edge's first-pass value in the next
   // scan of a sequence (tracking), in place of `initial`.
   std::optional<PortRef> next_scan_if;
+  // With next_scan_if: the value goes to the next scan only; every pass of
+  // a scan gets its first-pass value (the last scan's, or `initial`).
+  bool scans_only = false;
   SourceLocation where;
 };
 

@@ -34,6 +34,7 @@ struct Connection {
   // Feedback edges carried to the next scan (`next_scan_if`): the boolean
   // output that must have been true at the end of the scan.
   bool next_scan = false;
+  bool scans_only = false;  // `scans_only`: every pass gets the first-pass value
   std::size_t condition_node = 0;
   std::string condition_port;
 };
