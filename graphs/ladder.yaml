@@ -181,7 +181,7 @@ edges:
 # scratch.
 tracking:
   passes: 1
-  params: {refine_distances_m: [0.12, 0.06, 0.03, 0.02]}   # the sensor moved since the last scan: a wider first step, under a fixed ladder's standoff from its wall
+  params: {refine_distances_m: [0.12, 0.04, 0.02]}   # the sensor moved since the last scan: a wider first step, under a fixed ladder's standoff from its wall
   skip: [search_volume, downsample, round_wall, planes, veil, nonplanar, patches, noise, planar_downsample, hypotheses, rough_to_sensor]
 
 outputs:
