@@ -114,6 +114,13 @@ inline Plane refit(const std::vector<Eigen::Vector3f>& all, const Plane& plane, 
   return out;
 }
 
+// The floor plane refitted on every point of the scan within 5 and then
+// 3 cm of `plane`: what makes the level frame's floor flat to a fraction
+// of a degree, whether the plane was searched for or followed.
+inline Plane fitted_floor(const std::vector<Eigen::Vector3f>& all, const Plane& plane) {
+  return refit(all, refit(all, plane, 0.05), 0.03);
+}
+
 }  // namespace gravity_detail
 
 // `prior_up`: the sensor's +z when nothing is known, or against a given
@@ -215,8 +222,7 @@ inline GravityEstimate estimate_gravity(const std::vector<Eigen::Vector3f>& poin
     }
   }
   if (best >= 0) {
-    Plane floor = refit(points, planes[best], 0.05);
-    floor = refit(points, floor, 0.03);
+    const Plane floor = fitted_floor(points, planes[best]);
     out.up = floor.normal;
     out.source = "floor";
     out.floor_area_m2 = planes[best].area;
@@ -268,8 +274,7 @@ inline std::optional<GravityEstimate> follow_floor(const std::vector<Eigen::Vect
   std::size_t on_it = 0;
   for (const auto& p : sample) on_it += std::abs(near.normal.dot(p.cast<double>()) + near.offset) <= 0.05;
   if (on_it < std::max<std::size_t>(200, sample.size() / 50)) return std::nullopt;
-  Plane floor = refit(points, near, 0.05);
-  floor = refit(points, floor, 0.03);
+  const Plane floor = fitted_floor(points, near);
   if (angle(floor.normal, prior.normal) > max_turn_rad || !(floor.offset > 0.1)) return std::nullopt;
   GravityEstimate out;
   out.under_floor = returns_under(points, floor.normal, floor.offset, o.under_floor_m);

@@ -161,11 +161,12 @@ class IcpCloud : public Node {
     if (rung_phase_ && !std::isfinite(floor_z) && target->size() >= 10) {
       // The rails fit at every phase: judged on the rungs alone, the share
       // is not swayed by how the scan's lines happen to cross the rails.
-      const PointCloud rungs = phase_by_rungs_ ? between_the_rails(model) : PointCloud();
+      const LadderDimensions dims = ladder_dimensions(model.points);
+      const PointCloud rungs = phase_by_rungs_ ? between_the_rails(model, dims) : PointCloud();
       const auto phase_share = [&](const Eigen::Matrix4d& T, double distance) {
         return inlier_share_of(phase_by_rungs_ && rungs.size() >= 10 ? rungs : model, T, distance);
       };
-      start = in_rung_phase(initial, model, phase_share, context);
+      start = in_rung_phase(initial, dims.pitch, phase_share, context);
     }
     pose = start;
     if (target->size() >= 10) {
@@ -234,11 +235,10 @@ class IcpCloud : public Node {
   }
 
   // The model's points between its rails' inner faces (its rungs), with their normals.
-  static PointCloud between_the_rails(const PointCloud& model) {
-    const double inner = ladder_dimensions(model.points).inner;
+  static PointCloud between_the_rails(const PointCloud& model, const LadderDimensions& dims) {
     PointCloud rungs;
     for (std::size_t i = 0; i < model.size(); ++i)
-      if (std::abs(model.points[i].x()) < inner - 0.005) {
+      if (std::abs(model.points[i].x()) < dims.inner - 0.005) {
         rungs.points.push_back(model.points[i]);
         rungs.normals.push_back(model.normals[i]);
       }
@@ -249,9 +249,7 @@ class IcpCloud : public Node {
   // foot wherever its cluster ended, so its rungs may lie anywhere
   // between the scan's; the rails fit at every phase, the rungs at one.
   template <class Share>
-  Eigen::Matrix4d in_rung_phase(const Eigen::Matrix4d& pose, const PointCloud& model, const Share& inlier_share,
-                                ProcessContext& context) const {
-    const double pitch = ladder_dimensions(model.points).pitch;
+  Eigen::Matrix4d in_rung_phase(const Eigen::Matrix4d& pose, double pitch, const Share& inlier_share, ProcessContext& context) const {
     if (!(pitch > 0.04)) return pose;
     // The finest distance: a rung 4 cm off still counts within the coarser ones.
     const double distance = distances_.back();
